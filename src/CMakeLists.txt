@@ -2,12 +2,17 @@ add_library(grainshock_lib STATIC
   core/config.cpp
   core/deck.cpp
   core/deck_schema.cpp
+  core/kokkos_arguments.cpp
   core/progress.cpp
   diagnostics/conserved_totals.cpp
   diagnostics/run_diagnostics.cpp
+  driver/interrupt.cpp
+  driver/memory_estimate.cpp
   driver/run_loop.cpp
+  driver/stall_detector.cpp
   driver/simulation.cpp
   io/hdf5_writer.cpp
+  io/durable_file.cpp
   io/history_csv.cpp
   io/snapshot.cpp
   io/xdmf_writer.cpp

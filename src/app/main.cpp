@@ -2,23 +2,34 @@
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 
 #include "grainshock/core/config.hpp"
 #include "grainshock/core/deck.hpp"
 #include "grainshock/core/deck_schema.hpp"
 #include "grainshock/core/error.hpp"
+#include "grainshock/core/kokkos_arguments.hpp"
 #include "grainshock/core/version.hpp"
+#include "grainshock/driver/interrupt.hpp"
+#include "grainshock/driver/memory_estimate.hpp"
 #include "grainshock/driver/run_loop.hpp"
 #include "grainshock/driver/simulation.hpp"
 
 namespace {
 
-// Exit codes: 0 success, 1 run failure, 2 bad input or usage.
+// Exit codes: 0 success, 1 run failure, 2 bad input or usage, 128 + N
+// stopped by signal N (SIGINT 130, SIGTERM 143).
 constexpr int kExitRunError = 1;
 constexpr int kExitInputError = 2;
+
+int report(const char* kind, const std::string& message, int code) {
+  std::fprintf(stderr, "grainshock: %s: %s\n", kind, message.c_str());
+  return code;
+}
 
 int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg) {
   grainshock::Simulation sim(cfg);
@@ -28,26 +39,52 @@ int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg) {
   return 0;
 }
 
+// Kokkos is started only here, and every way a run can fail becomes a
+// message and an exit code: nothing escapes to a crash or an abort.
+int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const grainshock::RunConfig& cfg) {
+  // Kokkos warns without a binding policy; spread threads unless the user chose.
+  setenv("OMP_PROC_BIND", "spread", 0);
+  setenv("OMP_PLACES", "threads", 0);
+  try {
+    Kokkos::initialize(argc, argv);
+  } catch (const std::exception& e) {
+    return report("error", std::string("cannot start Kokkos: ") + e.what(), kExitRunError);
+  }
+  int rc = 0;
+  try {
+    rc = run_deck(deck, cfg);
+  } catch (const grainshock::Interrupted& e) {
+    rc = report("stopped", e.what(), 128 + e.signal());
+  } catch (const std::bad_alloc&) {
+    rc = report("error", "out of memory while running the deck (see --check for its estimate)", kExitRunError);
+  } catch (const std::exception& e) {
+    rc = report("error", e.what(), kExitRunError);
+  }
+  Kokkos::finalize();
+  return rc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"grainshock: compressible gas and granular multiphase flow solver"};
   std::string deck_path;
   std::vector<std::string> overrides;
-  bool check_only = false, print_keys = false, print_version = false;
+  bool check_only = false, print_keys = false, print_version = false, ignore_memory = false;
   app.add_option("deck", deck_path, "YAML input deck");
   app.add_option("overrides", overrides, "section.key=value overrides, applied after the deck");
   app.add_flag("--check", check_only, "validate the deck, print it fully resolved, and exit");
   app.add_flag("--keys", print_keys, "print the reference of every deck key (Markdown) and exit");
   app.add_flag("--version", print_version, "print the version and exit");
+  app.add_flag("--ignore-memory-limit", ignore_memory,
+               "run even where the deck's memory estimate exceeds the memory available");
   app.allow_extras(false);
   // Kokkos consumes its own --kokkos-* arguments first.
-  std::vector<char*> args(argv, argv + argc);
-  std::vector<std::string> kokkos_args;
   std::vector<char*> app_args;
-  for (char* a : args)
-    if (std::string(a).rfind("--kokkos-", 0) == 0) kokkos_args.push_back(a);
-    else app_args.push_back(a);
+  std::vector<std::string> kokkos_args;
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]).rfind("--kokkos-", 0) == 0) kokkos_args.push_back(argv[i]);
+    else app_args.push_back(argv[i]);
   try {
     app.parse(static_cast<int>(app_args.size()), app_args.data());
   } catch (const CLI::ParseError& e) {
@@ -65,33 +102,33 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "grainshock: no deck given\n%s", app.help().c_str());
     return kExitInputError;
   }
+  if (const std::string why = grainshock::check_kokkos_arguments(kokkos_args, std::getenv("OMP_NUM_THREADS"));
+      !why.empty())
+    return report("error", why, kExitInputError);
 
-  int rc = 0;
+  grainshock::Deck deck;
+  grainshock::RunConfig cfg;
   try {
-    grainshock::Deck deck = grainshock::Deck::load(deck_path, overrides);
-    const grainshock::RunConfig cfg = grainshock::make_run_config(deck);
-    if (check_only) {
-      std::cout << deck.resolved_yaml();
-      return 0;
-    }
-    // Kokkos warns without a binding policy; spread threads unless the user chose.
-    setenv("OMP_PROC_BIND", "spread", 0);
-    setenv("OMP_PLACES", "threads", 0);
-    Kokkos::initialize(argc, argv);
-    try {
-      rc = run_deck(deck, cfg);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "grainshock: error: %s\n", e.what());
-      rc = kExitRunError;
-    }
-    Kokkos::finalize();
+    deck = grainshock::Deck::load(deck_path, overrides);
+    cfg = grainshock::make_run_config(deck);
   } catch (const grainshock::InputError& e) {
-    std::fprintf(stderr, "grainshock: error: %s\n", e.what());
-    return kExitInputError;
+    return report("error", e.what(), kExitInputError);
   } catch (const std::exception& e) {
     // A deck that passed validation but still could not be read is a bug; say so.
-    std::fprintf(stderr, "grainshock: internal error while reading %s: %s\n", deck_path.c_str(), e.what());
-    return kExitRunError;
+    return report("internal error", "while reading " + deck_path + ": " + e.what(), kExitRunError);
   }
-  return rc;
+  std::string memory_source;
+  const double available = grainshock::available_host_memory(&memory_source);
+  const grainshock::MemoryEstimate need = grainshock::estimate_memory(cfg);
+  const std::string shortfall = grainshock::memory_shortfall(need, available, memory_source);
+  if (!shortfall.empty() && !ignore_memory) return report("error", deck_path + ": mesh: " + shortfall, kExitInputError);
+  if (check_only) {
+    std::cout << deck.resolved_yaml() << "# memory: " << grainshock::describe_memory(need, available) << "\n";
+    return 0;
+  }
+  grainshock::install_interrupt_handlers();
+  // Past a file-size limit (ulimit -f) writes fail with EFBIG, which the
+  // writers report, instead of the process being killed mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
+  return start_kokkos_and_run(argc, argv, deck, cfg);
 }

@@ -1,5 +1,11 @@
 #include "grainshock/core/config.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+
 #include "grainshock/core/error.hpp"
 #include "grainshock/physics/granular/max_packing.hpp"
 #include "grainshock/problems/shock_jump.hpp"
@@ -9,6 +15,49 @@ namespace grainshock {
 namespace {
 
 int axis_index(const std::string& a) { return a == "x" ? 0 : a == "y" ? 1 : 2; }
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Cell centres x_i = lower + (i + 1/2) dx with lo <= x_i < hi (the rule of
+// Region::contains), of `n` along one axis.
+long long centres_in(double lo, double hi, double lower, double dx, long long n) {
+  const double first = std::ceil((lo - lower) / dx - 0.5), past = std::ceil((hi - lower) / dx - 0.5);
+  const double a = std::max(first, 0.0), b = std::min(past, static_cast<double>(n));
+  return b > a ? static_cast<long long>(b - a) : 0;
+}
+
+// How many cell centres of the mesh a region contains.
+long long cells_painted(const Region& r, const BlockGrid& g) {
+  long long count = 1;
+  switch (r.shape) {
+    case RegionShape::HalfSpace:
+      for (int d = 0; d < g.dim; ++d)
+        count *= d != r.axis ? g.total_cells(d)
+                 : r.below   ? centres_in(-1e300, r.position, g.lower[d], g.dx[d], g.total_cells(d))
+                             : centres_in(r.position, 1e300, g.lower[d], g.dx[d], g.total_cells(d));
+      return count;
+    case RegionShape::Box:
+      for (int d = 0; d < g.dim; ++d) count *= centres_in(r.lower[d], r.upper[d], g.lower[d], g.dx[d], g.total_cells(d));
+      return count;
+    case RegionShape::Sphere: {
+      // The lattice of centres nearest the sphere's centre, axis by axis,
+      // is inside it if any centre is.
+      double r2 = 0;
+      for (int d = 0; d < g.dim; ++d) {
+        const double idx = std::floor((r.center[d] - g.lower[d]) / g.dx[d]);
+        const double clamped = std::min(std::max(idx, 0.0), static_cast<double>(g.total_cells(d) - 1));
+        const double x = g.lower[d] + (clamped + 0.5) * g.dx[d];
+        r2 += (x - r.center[d]) * (x - r.center[d]);
+      }
+      return r2 < r.radius * r.radius ? 1 : 0;  // a lower bound: only "none" is used
+    }
+  }
+  return 0;
+}
 
 BoundaryKind boundary_kind(const std::string& s) {
   if (s == "outflow") return BoundaryKind::Outflow;
@@ -123,6 +172,9 @@ void read_mesh(Deck& deck, RunConfig& cfg) {
   const auto upper = deck.reals("mesh.upper");
   std::vector<long> block = deck.has("mesh.block_cells") ? deck.integers("mesh.block_cells") : cells;
   const auto dimstr = std::to_string(g.dim);
+  // Products in 64 bits (with a ceiling far above any mesh that fits in
+  // memory): kernels index blocks and the cells of a block with int.
+  long long block_count = 1, block_cells_with_ghosts = 1;
   for (const auto& [key, n] : {std::pair<std::string, size_t>{"mesh.cells", cells.size()},
                                {"mesh.block_cells", block.size()},
                                {"mesh.lower", lower.size()},
@@ -141,10 +193,20 @@ void read_mesh(Deck& deck, RunConfig& cfg) {
       deck.fail("mesh.block_cells", "expected at least " + std::to_string(g.ng) + " cells per block (the ghost width)");
     g.cells[d] = static_cast<int>(block[d]);
     g.blocks[d] = static_cast<int>(cells[d] / block[d]);
+    block_count *= g.blocks[d];
+    block_cells_with_ghosts *= block[d] + 2 * g.ng;
     g.lower[d] = lower[d];
     g.upper[d] = upper[d];
     g.dx[d] = (upper[d] - lower[d]) / static_cast<double>(cells[d]);
   }
+  constexpr long long kMaxIndex = 2147483647;
+  if (block_count > kMaxIndex)
+    deck.fail("mesh.block_cells", "expected at most " + std::to_string(kMaxIndex) + " blocks, got " +
+                                      std::to_string(block_count) + " (use larger blocks)");
+  if (block_cells_with_ghosts > kMaxIndex)
+    deck.fail("mesh.block_cells", "expected at most " + std::to_string(kMaxIndex) +
+                                      " cells per block including ghosts, got " +
+                                      std::to_string(block_cells_with_ghosts) + " (use smaller blocks)");
   std::vector<long> resolved(block.begin(), block.end());
   deck.set("mesh.block_cells", YAML::Node(resolved));
 }
@@ -176,6 +238,26 @@ void read_boundaries(const Deck& deck, RunConfig& cfg) {
   }
 }
 
+// Refuses a region that paints no cell centre (outside the domain, inverted,
+// or smaller than a cell between centres); warns where it paints every cell.
+void check_region_coverage(const Deck& deck, const YAML::Node& n, const std::string& path, const Region& reg,
+                           const BlockGrid& g) {
+  if (reg.shape == RegionShape::Box)
+    for (int d = 0; d < g.dim; ++d)
+      if (!(reg.upper[d] > reg.lower[d]))
+        throw InputError(deck.where(n), path + ".upper",
+                         "expected upper > lower in every dimension (dimension " + std::to_string(d) + ": " +
+                             number(reg.lower[d]) + " to " + number(reg.upper[d]) + ")");
+  const long long painted = cells_painted(reg, g);
+  if (painted == 0)
+    throw InputError(deck.where(n), path,
+                     "the region covers no cell centre of the mesh (it lies outside the domain or between cell "
+                     "centres); move it inside the domain or remove it");
+  if (reg.shape != RegionShape::Sphere && painted == g.interior_cells())
+    std::fprintf(stderr, "grainshock: warning: %s: %s covers the whole domain, so the background state is unused\n",
+                 deck.where(n).c_str(), path.c_str());
+}
+
 void read_initial(const Deck& deck, RunConfig& cfg) {
   cfg.initial.background = mixture_state_from_node(deck, deck.node("initial.state"), "initial.state", cfg);
   if (deck.has("initial.shock")) {
@@ -186,6 +268,11 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
     if (shock.axis >= cfg.grid.dim) deck.fail("initial.shock.axis", "expected an axis of the mesh (mesh.dim)");
     shock.below = sign > 0;  // the shocked gas is behind the front
     shock.position = deck.real("initial.shock.position");
+    const double lo = cfg.grid.lower[shock.axis], hi = cfg.grid.upper[shock.axis];
+    if (!(shock.position > lo && shock.position < hi))
+      deck.fail("initial.shock.position", "expected a position inside the domain along " +
+                                              deck.string("initial.shock.axis") + " (" + number(lo) + " < position < " +
+                                              number(hi) + "), got " + number(shock.position));
     // Only the gas is shocked; particles behind the front keep the background state.
     shock.state = cfg.initial.background;
     shock.state.gas =
@@ -233,8 +320,42 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
       reg.radius = need("radius").as<double>();
     }
     reg.state = mixture_state_from_node(deck, n["state"], path + ".state", cfg);
+    check_region_coverage(deck, n, path, reg, cfg.grid);
     cfg.initial.regions.push_back(reg);
   }
+}
+
+// Output file names are built from the basename: a name that is safe in a
+// path, in XDMF, and within the 255-byte file-name limit with its suffixes.
+void check_output_name(const Deck& deck, const std::string& key, const std::string& name) {
+  constexpr size_t kMaxName = 200;  // leaves room for ".00000.h5.tmp" and ".deck.yaml.tmp"
+  const bool safe_chars = std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-' || c == '.' || c == '+';
+  });
+  if (name.empty() || name.front() == '.' || name.size() > kMaxName || !safe_chars)
+    deck.fail(key, "expected a name of 1 to " + std::to_string(kMaxName) +
+                       " letters, digits and _ - . + not starting with '.' (it names the output files), got '" +
+                       name + "'");
+}
+
+void check_output_dir(const Deck& deck, const std::string& dir) {
+  constexpr size_t kMaxComponent = 255, kMaxPath = 3800;
+  bool long_component = false;
+  for (const auto& part : std::filesystem::path(dir)) long_component |= part.string().size() > kMaxComponent;
+  if (dir.empty() || dir.size() > kMaxPath || long_component)
+    deck.fail("output.dir", "expected a directory path of at most " + std::to_string(kMaxPath) +
+                                " bytes with no name in it longer than 255 bytes");
+}
+
+// Limits on the step and output count: past them a run never ends.
+void check_step_bounds(const Deck& deck, const RunConfig& cfg) {
+  constexpr double kMaxSteps = 1e9, kMaxOutputs = 1e5;
+  if (cfg.dt_max > 0 && cfg.t_end / cfg.dt_max > kMaxSteps)
+    deck.fail("numerics.dt_max", "expected a bound that allows problem.t_end in at most " + number(kMaxSteps) +
+                                     " steps (t_end / dt_max = " + number(cfg.t_end / cfg.dt_max) + ")");
+  if (cfg.output.dt > 0 && cfg.t_end / cfg.output.dt > kMaxOutputs)
+    deck.fail("output.dt", "expected at most " + number(kMaxOutputs) + " snapshots (t_end / output.dt = " +
+                               number(cfg.t_end / cfg.output.dt) + "); write fewer, larger intervals");
 }
 
 }  // namespace
@@ -274,6 +395,10 @@ RunConfig make_run_config(Deck& deck) {
   cfg.output.history_every = deck.integer("output.history_every");
   cfg.output.log_every = deck.integer("output.log_every");
   cfg.output.edge_alpha = deck.real("output.edge_alpha");
+  check_output_name(deck, "problem.name", cfg.name);
+  if (cfg.output.basename != cfg.name) check_output_name(deck, "output.basename", cfg.output.basename);
+  check_output_dir(deck, cfg.output.dir);
+  check_step_bounds(deck, cfg);
   return cfg;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -125,7 +126,9 @@ class Validator {
 
   std::string where(const YAML::Node& node, const std::string& shown) const {
     for (const auto& [path, origin] : origins_)
-      if (path == shown || path.rfind(shown + ".", 0) == 0) return "command line override '" + origin + "'";
+      if (path == shown || path.rfind(shown + ".", 0) == 0 || shown.rfind(path + "[", 0) == 0 ||
+          shown.rfind(path + ".", 0) == 0)
+        return "command line override '" + origin + "'";
     const auto mark = node.Mark();
     return mark.line >= 0 ? file_ + ":" + std::to_string(mark.line + 1) : file_;
   }
@@ -181,7 +184,17 @@ class Validator {
   void check_scalar_number(const YAML::Node& n, const KeySpec& spec, const std::string& shown, bool integer) {
     double v = 0;
     const bool parsed = integer ? parse_int(n, v) : parse_real(n, v);
+    if (parsed && !in_range(spec, v) && outside_hidden_bound(spec, v))
+      fail(where(n, shown), shown,
+           "expected " + describe_expected(spec) + ", finite and of magnitude at most 1e300, got " + show(n));
     expect(parsed && in_range(spec, v), n, spec, shown, show(n));
+  }
+
+  // Keys without a stated range still refuse |v| > 1e300 and non-finite
+  // values; the message must say so rather than "expected a number".
+  static bool outside_hidden_bound(const KeySpec& s, double v) {
+    return !std::isfinite(v) ? (s.min <= -1e299 || s.max >= 1e299)
+                             : (s.min <= -1e299 && v < s.min) || (s.max >= 1e299 && v > s.max);
   }
 
   void check_value(YAML::Node n, const KeySpec& spec, const std::string& shown) {
@@ -216,10 +229,7 @@ class Validator {
                            static_cast<int>(n.size()) <= spec.max_len;
         expect(shape, n, spec, shown, n.IsSequence() ? "a list of " + std::to_string(n.size()) : show(n));
         for (size_t i = 0; i < n.size(); ++i) {
-          double v = 0;
-          const bool ok = (spec.type == KeyType::IntList ? parse_int(n[i], v) : parse_real(n[i], v)) &&
-                          in_range(spec, v);
-          expect(ok, n[i], spec, shown + "[" + std::to_string(i) + "]", show(n[i]));
+          check_scalar_number(n[i], spec, shown + "[" + std::to_string(i) + "]", spec.type == KeyType::IntList);
         }
         break;
       }
@@ -256,23 +266,81 @@ std::string closest_match(const std::string& word, const std::vector<std::string
 }
 
 Deck Deck::load(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "is a directory; expected a YAML deck file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the deck file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return from_string(text.str(), path, overrides);
+  // Read one byte past the cap, so a larger file (or /dev/zero) is refused
+  // without reading it all.
+  std::string text(kMaxDeckBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxDeckBytes)
+    throw InputError(path, "", "the deck is larger than " + std::to_string(kMaxDeckBytes >> 20) +
+                                   " MiB; expected a YAML deck file");
+  return from_string(text, path, overrides);
 }
+
+namespace {
+
+// "deck.yaml:12"; an override's text has no lines worth naming.
+std::string line_of(const std::string& file, const YAML::Mark& mark) {
+  const bool override_text = file.rfind("command line override", 0) == 0;
+  return mark.line >= 0 && !override_text ? file + ":" + std::to_string(mark.line + 1) : file;
+}
+
+// YAML that yaml-cpp reads without complaint but that a deck must not hold:
+// keys that are not plain scalars, and a key given twice in one map (yaml-cpp
+// keeps both; the first would win here and the second go unchecked, while
+// other YAML readers take the last).
+void check_yaml_structure(const YAML::Node& node, const std::string& file, const std::string& shown) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i)
+      check_yaml_structure(node[i], file, shown + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar())
+      throw InputError(line_of(file, it->first.Mark()), shown,
+                       "expected a plain key (a name), got a " +
+                           std::string(it->first.IsMap() ? "map" : it->first.IsSequence() ? "list" : "null") +
+                           " as a key");
+    const std::string key = it->first.Scalar();
+    const std::string path = shown.empty() ? key : shown + "." + key;
+    const auto [first, inserted] = seen.emplace(key, it->first.Mark());
+    if (!inserted)
+      throw InputError(line_of(file, it->first.Mark()), path,
+                       "duplicate key (first given at line " + std::to_string(first->second.line + 1) +
+                           "); give each key once");
+    check_yaml_structure(it->second, file, path);
+  }
+}
+
+YAML::Node parse_one_document(const std::string& text, const std::string& where_prefix) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(line_of(where_prefix, e.mark), "", "not valid YAML: " + e.msg);
+  }
+  if (docs.size() > 1)
+    throw InputError(line_of(where_prefix, docs[1].Mark()), "",
+                     "a second YAML document (after '---'); expected one deck per file");
+  return docs.empty() ? YAML::Node() : docs[0];
+}
+
+}  // namespace
 
 Deck Deck::from_string(const std::string& yaml_text, const std::string& name,
                        const std::vector<std::string>& overrides) {
   Deck deck;
   deck.file_ = name;
   deck.overrides_ = overrides;
-  try {
-    deck.root_ = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(name + ":" + std::to_string(e.mark.line + 1), "", "not valid YAML: " + e.msg);
-  }
+  deck.root_ = parse_one_document(yaml_text, name);
+  check_yaml_structure(deck.root_, name, "");
   if (deck.root_.IsNull()) deck.root_ = YAML::Node(YAML::NodeType::Map);
   if (!deck.root_.IsMap()) throw InputError(name, "", "expected a YAML map of sections at the top level");
 
@@ -295,6 +363,7 @@ Deck Deck::from_string(const std::string& yaml_text, const std::string& name,
     YAML::Node value;
     try {
       value = YAML::Load(ov.substr(eq + 1));
+      check_yaml_structure(value, origin, path);
     } catch (const YAML::ParserException& e) {
       throw InputError(origin, path, "value is not valid YAML: " + e.msg);
     }

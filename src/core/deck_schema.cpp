@@ -167,7 +167,7 @@ std::vector<KeySpec> build_schema() {
   s.choice("numerics.riemann_solver", "hllc", {"hllc"}, "gas Riemann solver");
   s.choice("numerics.integrator", "ssprk3", {"ssprk3", "rk4"},
            "time integrator: SSP-RK3 (Shu-Osher), or classical fourth-order RK");
-  s.real("numerics.cfl", "", 0, 1, "Courant number (default 0.8 for gas only, 0.5 with particle bins)", true);
+  s.real("numerics.cfl", "", 0.01, 1, "Courant number (default 0.8 for gas only, 0.5 with particle bins)");
   s.real("numerics.dt_max", "0", 0, 1e300, "upper bound on the time step [s] (0: none)");
 
   s.section("initial", "initial condition", true);

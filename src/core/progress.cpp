@@ -43,9 +43,9 @@ void ProgressReporter::update(long step, double t, double dt) {
   }
 }
 
-void ProgressReporter::finish(long step, double t) {
+void ProgressReporter::finish(long step, double t, double last_dt) {
   if (first_step_ < 0) first_step_ = step;
-  print(step, t, 0.0, true);
+  print(step, t, last_dt, true);
 }
 
 }  // namespace grainshock

@@ -1,15 +1,18 @@
 #include "grainshock/driver/run_loop.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "grainshock/core/error.hpp"
 #include "grainshock/core/progress.hpp"
 #include "grainshock/core/version.hpp"
-#include "grainshock/io/hdf5_writer.hpp"
 #include "grainshock/diagnostics/run_diagnostics.hpp"
+#include "grainshock/driver/interrupt.hpp"
+#include "grainshock/driver/stall_detector.hpp"
+#include "grainshock/io/durable_file.hpp"
+#include "grainshock/io/hdf5_writer.hpp"
 #include "grainshock/io/history_csv.hpp"
 #include "grainshock/io/xdmf_writer.hpp"
 
@@ -25,12 +28,16 @@ std::string snapshot_name(const std::string& base, int index) {
 
 // Writes the deck a run used (overrides applied, defaults filled) beside its output.
 void echo_deck(const std::string& path, const Deck& deck) {
-  std::ofstream out(path);
-  out << "# resolved deck of " << deck.file();
-  for (const auto& o : deck.overrides()) out << " " << o;
-  out << "\n" << deck.resolved_yaml();
-  if (!out) throw RunError("cannot write " + path);
+  std::string text = "# resolved deck of " + deck.file();
+  for (const auto& o : deck.overrides()) text += " " + o;
+  write_file_durably(path, text + "\n" + deck.resolved_yaml(), "deck echo");
 }
+
+// A step planned to end within this fraction of itself past a target is
+// stretched to end exactly on it, so that no sliver step follows.
+constexpr double kTargetSnap = 1e-6;
+
+std::string signal_name(int s) { return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : std::to_string(s); }
 
 }  // namespace
 
@@ -40,45 +47,69 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
   std::error_code ec;
   std::filesystem::create_directories(oc.dir, ec);
   if (ec) throw RunError("cannot create output directory '" + oc.dir + "': " + ec.message());
+  const auto stale = remove_stale_temporaries(oc.dir);
+  if (!stale.empty())
+    std::fprintf(stderr, "grainshock: removed %zu temporary file(s) left in %s by an interrupted run (e.g. %s)\n",
+                 stale.size(), oc.dir.c_str(), stale.front().c_str());
   const std::string base = (std::filesystem::path(oc.dir) / oc.basename).string();
   echo_deck(base + ".deck.yaml", deck);
 
   RunMetadata meta{deck.resolved_yaml(), version()};
   XdmfIndex xdmf(base + ".xdmf");
-  auto record = [&](double) { return history_row(sim, oc.edge_alpha).values; };
+  auto record = [&]() { return history_row(sim, oc.edge_alpha).values; };
   HistoryCsv history((std::filesystem::path(oc.dir) / "history.csv").string(), history_row(sim, oc.edge_alpha).names);
   RunSummary summary;
   summary.output_dir = oc.dir;
+  std::string last_written = "none";
 
+  // Nothing is written from a state that has not passed the admissibility check.
   auto write_output = [&]() {
+    sim.require_admissible();
     const Snapshot snap = take_snapshot(sim);
     const std::string name = snapshot_name(oc.basename, summary.outputs);
     write_hdf5_snapshot((std::filesystem::path(oc.dir) / name).string(), snap, meta);
     xdmf.add(name, snap);
+    last_written = name;
     ++summary.outputs;
+  };
+  auto stop_if_interrupted = [&]() {
+    if (const int s = pending_interrupt())
+      throw Interrupted(s, "interrupted by " + signal_name(s) + " at step " + std::to_string(sim.step()) +
+                               ", t = " + std::to_string(sim.time()) + " s; the output written so far is complete (" +
+                               std::to_string(summary.outputs) + " snapshot(s), the last " + last_written +
+                               ") and history.csv ends at a whole row");
   };
 
   const auto start = std::chrono::steady_clock::now();
   ProgressReporter progress(cfg.t_end, cfg.grid.interior_cells(), oc.log_every, stdout);
   write_output();
-  history.append(sim.step(), sim.time(), 0.0, record(0.0));
+  history.append(sim.step(), sim.time(), 0.0, record());
   double next_output = oc.dt > 0 ? sim.time() + oc.dt : cfg.t_end;
   double last_output_time = sim.time();
   long last_history_step = sim.step();
   const long first_step = sim.step();
-  // Times within this fraction of a step of a target count as reaching it.
-  const double eps = 1e-12 * cfg.t_end;
+  StallDetector stall;
   double dt = 0;
-  while (sim.time() < cfg.t_end - eps && (cfg.max_steps == 0 || sim.step() - first_step < cfg.max_steps)) {
-    dt = sim.stable_dt();
+  while (sim.time() < cfg.t_end && (cfg.max_steps == 0 || sim.step() - first_step < cfg.max_steps)) {
+    stop_if_interrupted();
+    const double planned = sim.stable_dt();
     const double target = std::min(next_output, cfg.t_end);
-    if (sim.time() + dt > target - eps) dt = target - sim.time();
-    dt = sim.advance_with_retry(dt);
-    if (sim.step() % oc.history_every == 0) {
-      history.append(sim.step(), sim.time(), dt, record(dt));
+    const double t0 = sim.time();
+    const bool reaches_target = t0 + planned * (1 + kTargetSnap) >= target;
+    dt = sim.advance_with_retry(reaches_target ? target - t0 : planned);
+    // A retried step is shorter and no longer ends on the target.
+    if (reaches_target && dt == target - t0) sim.set_time(target, sim.step());
+    sim.require_admissible();
+    const std::string stalled = stall.observe(t0, sim.time(), dt, cfg.t_end);
+    if (sim.step() % oc.history_every == 0 || !stalled.empty()) {
+      history.append(sim.step(), sim.time(), dt, record());
       last_history_step = sim.step();
     }
-    if (sim.time() >= next_output - eps && sim.time() < cfg.t_end - eps) {
+    if (!stalled.empty()) {
+      write_output();
+      throw RunError(stalled + " (the state at t = " + std::to_string(sim.time()) + " s is in " + last_written + ")");
+    }
+    if (sim.time() >= next_output && sim.time() < cfg.t_end) {
       write_output();
       last_output_time = sim.time();
       next_output += oc.dt > 0 ? oc.dt : cfg.t_end;
@@ -86,8 +117,8 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
     if (show_progress) progress.update(sim.step(), sim.time(), dt);
   }
   if (sim.time() != last_output_time) write_output();
-  if (last_history_step != sim.step()) history.append(sim.step(), sim.time(), dt, record(dt));
-  if (show_progress) progress.finish(sim.step(), sim.time());
+  if (last_history_step != sim.step()) history.append(sim.step(), sim.time(), dt, record());
+  if (show_progress) progress.finish(sim.step(), sim.time(), dt);
 
   summary.steps = sim.step() - first_step;
   summary.time = sim.time();

@@ -92,6 +92,7 @@ void Simulation::fill_ghosts_and_primitives() {
                          gas::ConservedToPrimitive{fields_.U, fields_.W, layout_, config_.eos});
   }
   primitives_current_ = true;
+  rate_current_ = false;
 }
 
 void Simulation::update_primitives() {
@@ -100,24 +101,31 @@ void Simulation::update_primitives() {
 
 double Simulation::max_signal_rate() {
   update_primitives();
+  if (rate_current_) return signal_rate_;
   double rate = 0;
   Kokkos::parallel_reduce("numerics::max_signal_rate", interior_cells(config_.grid),
                           MaxSignalRate{fields_.W, fields_.C, layout_, config_.grid, config_.eos},
                           Kokkos::Max<double>(rate));
+  signal_rate_ = rate;
+  rate_current_ = true;
   return rate;
 }
 
 double Simulation::stable_dt() {
-  const double rate = max_signal_rate();
-  if (!(rate < kNonPhysicalRate)) throw RunError(describe_nonphysical_cell());
-  double dt = config_.cfl / rate;
+  require_admissible();
+  double dt = config_.cfl / max_signal_rate();
   if (config_.dt_max > 0 && dt > config_.dt_max) dt = config_.dt_max;
   return dt;
+}
+
+void Simulation::require_admissible() {
+  if (!(max_signal_rate() < kNonPhysicalRate)) throw RunError(describe_nonphysical_cell());
 }
 
 // Only on failure: finds the first offending cell on the host and names it.
 std::string Simulation::describe_nonphysical_cell() const {
   const auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.W);
+  const auto C = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.C);
   const BlockGrid& g = config_.grid;
   const VariableLayout& v = layout_;
   std::ostringstream msg;
@@ -126,26 +134,23 @@ std::string Simulation::describe_nonphysical_cell() const {
     for (int k = g.ghosts(2); k < g.ghosts(2) + g.cells[2]; ++k)
       for (int j = g.ghosts(1); j < g.ghosts(1) + g.cells[1]; ++j)
         for (int i = g.ghosts(0); i < g.ghosts(0) + g.cells[0]; ++i) {
-          const double rho = W(b, v.prim_density(), k, j, i), p = W(b, v.prim_pressure(), k, j, i);
-          double alpha_s = 0;
-          bool bad = !(rho > 0.0 && p > 0.0 && std::isfinite(rho) && std::isfinite(p));
-          for (int l = 0; l < v.nbins; ++l) {
-            const double a = W(b, v.prim_alpha(l), k, j, i);
-            bad = bad || !(a >= 0.0);
-            alpha_s += a;
-          }
-          bad = bad || !(alpha_s < 1.0);
-          if (!bad) continue;
+          int bin;
+          const Violation why = first_violation(W, C, v, b, k, j, i, bin);
+          if (why == Violation::None) continue;
           int bc[3];
           g.block_coords(b, bc);
           msg << " in the cell at (";
           for (int d = 0; d < g.dim; ++d) msg << (d ? ", " : "") << g.center(d, bc[d], d == 0 ? i : d == 1 ? j : k);
-          msg << ") m: gas rho = " << rho << " kg/m^3, p = " << p << " Pa";
-          for (int l = 0; l < v.nbins; ++l) msg << ", bin" << l + 1 << " alpha = " << W(b, v.prim_alpha(l), k, j, i);
-          msg << " (a density, pressure or volume fraction out of range, or not finite; try a smaller numerics.cfl)";
+          msg << ") m: " << (bin >= 0 ? "bin" + std::to_string(bin + 1) + " " : std::string()) << describe(why)
+              << "; gas rho = " << W(b, v.prim_density(), k, j, i) << " kg/m^3, p = " << W(b, v.prim_pressure(), k, j, i)
+              << " Pa";
+          for (int l = 0; l < v.nbins; ++l)
+            msg << ", bin" << l + 1 << " alpha = " << W(b, v.prim_alpha(l), k, j, i)
+                << " Theta = " << W(b, v.prim_theta(l), k, j, i) << " T = " << W(b, v.prim_temperature(l), k, j, i);
+          msg << " (try a smaller numerics.cfl)";
           return msg.str();
         }
-  msg << " (a signal speed is not finite)";
+  msg << " (a signal speed overflows)";
   return msg.str();
 }
 

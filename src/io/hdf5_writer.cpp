@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "grainshock/core/error.hpp"
+#include "grainshock/io/durable_file.hpp"
 
 namespace grainshock {
 
@@ -38,6 +39,7 @@ void write_int_dataset(hid_t parent, const std::string& name, const std::vector<
   H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
   H5Handle set{H5Dcreate2(parent, name.c_str(), H5T_STD_I32LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                H5Dclose};
+  if (set.id < 0) throw RunError("HDF5: cannot create dataset " + name + " in " + path);
   check(H5Dwrite(set.id, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name, path);
 }
 
@@ -46,15 +48,29 @@ void write_attribute(hid_t obj, const char* name, hid_t file_type, hid_t mem_typ
                      const std::string& path) {
   H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
   H5Handle attr{H5Acreate2(obj, name, file_type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  if (attr.id < 0) throw RunError(std::string("HDF5: cannot create attribute ") + name + " in " + path);
   check(H5Awrite(attr.id, mem_type, values), name, path);
+}
+
+constexpr size_t kMaxAttributeBytes = 60000;
+
+void write_string_dataset(hid_t parent, const char* name, const std::string& value, const std::string& path) {
+  H5Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
+  check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name, path);
+  check(H5Tset_strpad(type.id, H5T_STR_NULLTERM), name, path);
+  H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+  H5Handle set{H5Dcreate2(parent, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
+  if (set.id < 0) throw RunError(std::string("HDF5: cannot create dataset ") + name + " in " + path);
+  check(H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? "" : value.c_str()), name, path);
 }
 
 void write_string_attribute(hid_t obj, const char* name, const std::string& value, const std::string& path) {
   H5Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
-  H5Tset_size(type.id, value.empty() ? 1 : value.size());
-  H5Tset_strpad(type.id, H5T_STR_NULLTERM);
+  check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name, path);
+  check(H5Tset_strpad(type.id, H5T_STR_NULLTERM), name, path);
   H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
   H5Handle attr{H5Acreate2(obj, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  if (attr.id < 0) throw RunError(std::string("HDF5: cannot create attribute ") + name + " in " + path);
   check(H5Awrite(attr.id, type.id, value.empty() ? "" : value.c_str()), name, path);
 }
 
@@ -80,11 +96,13 @@ void write_blocks(hid_t file, const BlockGrid& g, const std::string& path) {
   }
   const hsize_t nbh = nb;
   H5Handle blocks{make_group(file, "blocks"), H5Gclose};
+  if (blocks.id < 0) throw RunError("HDF5: cannot create /blocks in " + path);
   write_dataset(blocks.id, "lower", {nbh, 3}, lower.data(), path);
   write_dataset(blocks.id, "upper", {nbh, 3}, upper.data(), path);
   write_dataset(blocks.id, "cell_size", {nbh, 3}, size.data(), path);
   write_int_dataset(blocks.id, "level", std::vector<int>(nb, 0), path);
   H5Handle cgroup{make_group(file, "coordinates"), H5Gclose};
+  if (cgroup.id < 0) throw RunError("HDF5: cannot create /coordinates in " + path);
   const char* names[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d)
     write_dataset(cgroup.id, names[d], {nbh, static_cast<hsize_t>(g.cells[d])}, coords[d].data(), path);
@@ -93,11 +111,19 @@ void write_blocks(hid_t file, const BlockGrid& g, const std::string& path) {
 }  // namespace
 
 void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const RunMetadata& meta) {
-  const std::string tmp = path + ".tmp";
+  // HDF5 reports most write errors only at close and then leaves its state
+  // unsafe to exit with; building the file in memory keeps the disk away from
+  // HDF5 entirely, and the bytes are written (and every failure caught) by
+  // write_file_durably.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const BlockGrid& g = snap.grid;
+  const size_t field_bytes = snap.names.size() * snap.values.at(0).size() * sizeof(double);
+  std::vector<char> image;
   {
-    H5Handle file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
-    if (file.id < 0) throw RunError("HDF5: cannot create " + tmp);
-    const BlockGrid& g = snap.grid;
+    H5Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+    check(H5Pset_fapl_core(fapl.id, field_bytes + (1u << 20), 0), "the in-memory file driver", path);
+    H5Handle file{H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id), H5Fclose};
+    if (file.id < 0) throw RunError("HDF5: cannot create the in-memory image of " + path);
     const int64_t step = snap.step;
     const int dim = g.dim;
     const int cells[3] = {g.cells[0], g.cells[1], g.cells[2]};
@@ -105,15 +131,28 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
     write_attribute(file.id, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, 1, path);
     write_attribute(file.id, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, &dim, 1, path);
     write_attribute(file.id, "block_cells", H5T_STD_I32LE, H5T_NATIVE_INT, cells, 3, path);
-    write_string_attribute(file.id, "deck", meta.deck_yaml, path);
+    // Attributes hold at most 64 kB: the deck always goes in a dataset, and
+    // also in the attribute where it fits (older readers look there).
+    write_string_dataset(file.id, "deck", meta.deck_yaml, path);
+    if (meta.deck_yaml.size() < kMaxAttributeBytes) write_string_attribute(file.id, "deck", meta.deck_yaml, path);
     write_string_attribute(file.id, "version", meta.version, path);
     write_blocks(file.id, g, path);
     H5Handle fields{make_group(file.id, "fields"), H5Gclose};
+    if (fields.id < 0) throw RunError("HDF5: cannot create /fields in " + path);
     const std::vector<hsize_t> dims = {static_cast<hsize_t>(g.num_blocks()), static_cast<hsize_t>(g.cells[2]),
                                        static_cast<hsize_t>(g.cells[1]), static_cast<hsize_t>(g.cells[0])};
     for (size_t f = 0; f < snap.names.size(); ++f) write_dataset(fields.id, snap.names[f], dims, snap.values[f].data(), path);
+    check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), "the file image", path);
+    const ssize_t size = H5Fget_file_image(file.id, nullptr, 0);
+    if (size <= 0) throw RunError("HDF5: cannot size the file image of " + path);
+    image.resize(static_cast<size_t>(size));
+    if (H5Fget_file_image(file.id, image.data(), image.size()) != size)
+      throw RunError("HDF5: cannot copy the file image of " + path);
+    const herr_t closed = H5Fclose(file.id);
+    file.id = -1;
+    check(closed, "the file image (close)", path);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw RunError("cannot rename " + tmp + " to " + path);
+  write_file_durably(path, image.data(), image.size(), "snapshot");
 }
 
 }  // namespace grainshock

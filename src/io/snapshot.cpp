@@ -2,6 +2,23 @@
 
 namespace grainshock {
 
+std::vector<std::string> snapshot_field_names(const VariableLayout& v) {
+  const char* vel[3] = {"gas.u", "gas.v", "gas.w"};
+  const char* bvel[3] = {".u", ".v", ".w"};
+  std::vector<std::string> names = {"gas.rho"};
+  for (int d = 0; d < v.dim; ++d) names.push_back(vel[d]);
+  names.push_back("gas.p");
+  names.push_back("gas.T");
+  for (int l = 0; l < v.nbins; ++l) {
+    const std::string b = "bin" + std::to_string(l + 1);
+    names.push_back(b + ".alpha");
+    for (int d = 0; d < v.dim; ++d) names.push_back(b + bvel[d]);
+    for (const char* f : {".theta", ".T", ".p_s", ".p_fric"}) names.push_back(b + f);
+  }
+  if (v.nbins > 0) names.push_back("solid.alpha_total");
+  return names;
+}
+
 Snapshot take_snapshot(Simulation& sim) {
   sim.update_primitives();
   const BlockGrid& g = sim.grid();
@@ -13,19 +30,7 @@ Snapshot take_snapshot(Simulation& sim) {
   s.time = sim.time();
   s.step = sim.step();
   s.grid = g;
-  const char* vel[3] = {"gas.u", "gas.v", "gas.w"};
-  const char* bvel[3] = {".u", ".v", ".w"};
-  s.names.push_back("gas.rho");
-  for (int d = 0; d < g.dim; ++d) s.names.push_back(vel[d]);
-  s.names.push_back("gas.p");
-  s.names.push_back("gas.T");
-  for (int l = 0; l < v.nbins; ++l) {
-    const std::string b = "bin" + std::to_string(l + 1);
-    s.names.push_back(b + ".alpha");
-    for (int d = 0; d < g.dim; ++d) s.names.push_back(b + bvel[d]);
-    for (const char* f : {".theta", ".T", ".p_s", ".p_fric"}) s.names.push_back(b + f);
-  }
-  if (granular) s.names.push_back("solid.alpha_total");
+  s.names = snapshot_field_names(v);
   const size_t per_block = static_cast<size_t>(g.cells[0]) * g.cells[1] * g.cells[2];
   s.values.assign(s.names.size(), std::vector<double>(per_block * g.num_blocks()));
   const auto& eos = sim.config().eos;

@@ -1,14 +1,30 @@
 #include "grainshock/io/xdmf_writer.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "grainshock/core/error.hpp"
+#include "grainshock/io/durable_file.hpp"
 
 namespace grainshock {
 
 namespace {
+
+// File names go into attribute values and element text.
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 // Geometry of one block in XDMF's slowest-first order (z y x).
 std::string block_grid_xml(const std::string& h5, const Snapshot& s, int b) {
@@ -64,23 +80,18 @@ std::string block_grid_xml(const std::string& h5, const Snapshot& s, int b) {
 void XdmfIndex::add(const std::string& h5_name, const Snapshot& snap) {
   std::ostringstream e;
   e.precision(17);
-  e << "    <Grid Name=\"" << h5_name << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+  e << "    <Grid Name=\"" << xml_escaped(h5_name) << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
     << "      <Time Value=\"" << snap.time << "\"/>\n";
-  for (int b = 0; b < snap.grid.num_blocks(); ++b) e << block_grid_xml(h5_name, snap, b);
+  for (int b = 0; b < snap.grid.num_blocks(); ++b) e << block_grid_xml(xml_escaped(h5_name), snap, b);
   e << "    </Grid>\n";
   entries_.push_back(e.str());
 
-  const std::string tmp = path_ + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw RunError("cannot write " + tmp);
-    out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n  <Domain>\n"
-        << "  <Grid Name=\"TimeSeries\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const auto& entry : entries_) out << entry;
-    out << "  </Grid>\n  </Domain>\n</Xdmf>\n";
-    if (!out) throw RunError("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path_.c_str()) != 0) throw RunError("cannot rename " + tmp + " to " + path_);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n  <Domain>\n"
+      << "  <Grid Name=\"TimeSeries\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& entry : entries_) out << entry;
+  out << "  </Grid>\n  </Domain>\n</Xdmf>\n";
+  write_file_durably(path_, out.str(), "XDMF index");
 }
 
 }  // namespace grainshock

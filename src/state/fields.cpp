@@ -31,4 +31,19 @@ void SolutionFields::allocate(const BlockGrid& grid, const VariableLayout& layou
   }
 }
 
+long long SolutionFields::components_per_cell(int dim, const VariableLayout& layout, bool need_accumulator) {
+  const long long nc = layout.num_conserved();
+  const bool granular = layout.nbins > 0;
+  long long n = 3 * nc + layout.num_primitive() + dim * nc;  // U, U0, dU, W, fluxes
+  if (need_accumulator) n += nc;
+  if (granular) n += layout.num_closures() + dim * layout.num_face();
+  return n;
+}
+
+long long SolutionFields::allocated_doubles() const {
+  long long n = static_cast<long long>(U.span() + U0.span() + Uacc.span() + dU.span() + W.span() + C.span());
+  for (int d = 0; d < 3; ++d) n += static_cast<long long>(flux[d].span() + A[d].span());
+  return n;
+}
+
 }  // namespace grainshock

@@ -69,8 +69,8 @@ TEST(CommandLine, BadDecksExitNonZeroWithClearErrors) {
   const std::vector<Case> cases = {
       {"problem: {t_end: 0.1}\n", "mesh: missing required section"},
       {good + "numerics: {cfll: 0.5}\n", "numerics.cfll: unknown key; did you mean 'cfl'?"},
-      {good + "numerics: {cfl: fast}\n", "numerics.cfl: expected a number > 0 and <= 1, got 'fast'"},
-      {good + "numerics: {cfl: 2}\n", "numerics.cfl: expected a number > 0 and <= 1, got '2'"},
+      {good + "numerics: {cfl: fast}\n", "numerics.cfl: expected a number >= 0.01 and <= 1, got 'fast'"},
+      {good + "numerics: {cfl: 2}\n", "numerics.cfl: expected a number >= 0.01 and <= 1, got '2'"},
       {good + "numerics: {integrator: rk5}\n", "expected one of: ssprk3, rk4"},
       {"problem: {t_end: [\n", "not valid YAML"},
   };

@@ -89,7 +89,7 @@ TEST(Deck, WrongTypeNamesExpected) {
 
 TEST(Deck, OutOfRangeNamesBounds) {
   const std::string e = error_of(std::string(kGood) + "numerics: {cfl: 1.5}\n");
-  EXPECT_NE(e.find("numerics.cfl: expected a number > 0 and <= 1, got '1.5'"), std::string::npos) << e;
+  EXPECT_NE(e.find("numerics.cfl: expected a number >= 0.01 and <= 1, got '1.5'"), std::string::npos) << e;
   const std::string p = error_of(replace(kGood, "p: 1.0", "p: -1.0"));
   EXPECT_NE(p.find("initial.state.p: expected a number > 0"), std::string::npos) << p;
 }

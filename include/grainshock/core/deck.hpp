@@ -11,6 +11,8 @@ namespace grainshock {
 
 class Deck {
  public:
+  static constexpr size_t kMaxDeckBytes = size_t(16) << 20;
+
   // Reads `path`, applies `overrides` ("section.key=value", value parsed as
   // YAML), validates and fills defaults. Throws InputError naming the file,
   // line, key and the expected value.

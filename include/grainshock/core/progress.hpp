@@ -10,7 +10,7 @@ class ProgressReporter {
  public:
   ProgressReporter(double t_end, long long cells, long log_every, std::FILE* out = stdout);
   void update(long step, double t, double dt);
-  void finish(long step, double t);
+  void finish(long step, double t, double last_dt);
   double cell_updates_per_second(long steps_done) const;
 
  private:

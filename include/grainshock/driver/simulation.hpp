@@ -20,6 +20,9 @@ class Simulation {
   // Largest stable step for the current state (from the CFL condition),
   // limited by dt_max. Throws RunError where a cell is non-physical.
   double stable_dt();
+  // Throws RunError, naming the first offending cell, unless every interior
+  // cell passes the admissibility check (numerics/admissibility.hpp).
+  void require_admissible();
   // Advances the state by dt with the configured Runge-Kutta scheme.
   void advance(double dt);
   // Advances by dt, or (granular runs) by a smaller step where dt led to a
@@ -64,6 +67,8 @@ class Simulation {
   double time_ = 0;
   long step_ = 0;
   bool primitives_current_ = false;
+  bool rate_current_ = false;  // signal_rate_ belongs to the current primitives
+  double signal_rate_ = 0;
   double clipped_mass_ = 0;
   long retried_steps_ = 0;
   FieldView backup_;  // start-of-step state for retries (granular runs only)

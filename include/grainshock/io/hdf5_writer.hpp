@@ -1,6 +1,7 @@
 #pragma once
-// One HDF5 file per output time (layout in docs/output.md), written to a
-// temporary name and renamed, so a killed run never leaves a torn file.
+// One HDF5 file per output time (layout in the README's output section),
+// built in memory and written with write_file_durably, so a full disk or a
+// killed run never leaves a torn or half-valid file under the final name.
 #include <string>
 
 #include "grainshock/io/snapshot.hpp"

@@ -1,9 +1,11 @@
 #pragma once
 // history.csv: a header, then one row per sampled step: step, time, dt and
-// the named diagnostics of that step.
-#include <fstream>
+// the named diagnostics of that step. Rows are written whole (LineAppender),
+// so the file ends at a row boundary whatever stops the run.
 #include <string>
 #include <vector>
+
+#include "grainshock/io/durable_file.hpp"
 
 namespace grainshock {
 
@@ -13,8 +15,7 @@ class HistoryCsv {
   void append(long step, double time, double dt, const std::vector<double>& values);
 
  private:
-  std::ofstream out_;
-  std::string path_;
+  LineAppender out_;
 };
 
 }  // namespace grainshock

@@ -16,6 +16,8 @@ struct Snapshot {
   std::vector<std::vector<double>> values;  // per field: (block, k, j, i) interior cells
 };
 
+// Names of the output fields of a layout, in file order.
+std::vector<std::string> snapshot_field_names(const VariableLayout& layout);
 // Primitive output fields of the current state (gas.rho, gas.u[, v, w], gas.p, gas.T).
 Snapshot take_snapshot(Simulation& sim);
 

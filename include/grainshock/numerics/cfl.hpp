@@ -1,14 +1,15 @@
 #pragma once
 // Largest signal rate sum_d (|u_d| + c)/dx_d over interior cells, of the gas
 // (sound speed) and of every present bin (mixture compaction speed); the time
-// step is cfl / rate. A non-physical cell (rho or p not positive, a negative
-// volume fraction, or NaN) reports the largest double so the driver stops
-// with an error.
+// step is cfl / rate. A cell that fails the admissibility check
+// (numerics/admissibility.hpp) reports the largest double so the driver
+// stops with an error.
 #include <Kokkos_Core.hpp>
 #include <cfloat>
 #include <cmath>
 
 #include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/numerics/admissibility.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
 #include "grainshock/state/fields.hpp"
 #include "grainshock/state/variables.hpp"
@@ -24,28 +25,24 @@ struct MaxSignalRate {
   gas::IdealGas eos;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, double& rate) const {
-    const double rho = W(b, vars.prim_density(), k, j, i);
-    const double p = W(b, vars.prim_pressure(), k, j, i);
-    double r = kNonPhysicalRate;
-    if (rho > 0.0 && p > 0.0 && std::isfinite(rho) && std::isfinite(p)) {
-      const double c = eos.sound_speed(rho, p);
-      r = 0;
-      for (int d = 0; d < vars.dim; ++d) r += (std::fabs(W(b, vars.prim_velocity(d), k, j, i)) + c) / grid.dx[d];
-      double alpha_s = 0;
-      for (int l = 0; l < vars.nbins; ++l) {
-        const double alpha = W(b, vars.prim_alpha(l), k, j, i);
-        if (!(alpha >= 0.0)) r = kNonPhysicalRate;
-        alpha_s += alpha;
-        if (!(alpha > 0.0)) continue;
-        const double c_s = C(b, vars.closure_compaction_speed(), k, j, i);
-        double rb = 0;
-        for (int d = 0; d < vars.dim; ++d)
-          rb += (std::fabs(W(b, vars.prim_bin_velocity(l, d), k, j, i)) + c_s) / grid.dx[d];
-        if (rb > r) r = rb;
-      }
-      if (!(alpha_s < 1.0)) r = kNonPhysicalRate;
-      if (!(r < kNonPhysicalRate)) r = kNonPhysicalRate;
+    int bin;
+    if (first_violation(W, C, vars, b, k, j, i, bin) != Violation::None) {
+      rate = kNonPhysicalRate;
+      return;
     }
+    const double c = eos.sound_speed(W(b, vars.prim_density(), k, j, i), W(b, vars.prim_pressure(), k, j, i));
+    double r = 0;
+    for (int d = 0; d < vars.dim; ++d) r += (std::fabs(W(b, vars.prim_velocity(d), k, j, i)) + c) / grid.dx[d];
+    for (int l = 0; l < vars.nbins; ++l) {
+      if (!(W(b, vars.prim_alpha(l), k, j, i) > 0.0)) continue;
+      const double c_s = C(b, vars.closure_compaction_speed(), k, j, i);
+      double rb = 0;
+      for (int d = 0; d < vars.dim; ++d)
+        rb += (std::fabs(W(b, vars.prim_bin_velocity(l, d), k, j, i)) + c_s) / grid.dx[d];
+      r = rb > r ? rb : r;
+    }
+    // An overflowing rate (finite states, absurd speeds) counts as non-physical too.
+    if (!(r < kNonPhysicalRate)) r = kNonPhysicalRate;
     if (r > rate) rate = r;
   }
 };

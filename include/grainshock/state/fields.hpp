@@ -22,6 +22,10 @@ struct SolutionFields {
   FieldView A[3];     // face quantities per direction (granular runs only)
 
   void allocate(const BlockGrid& grid, const VariableLayout& layout, bool need_accumulator);
+  // Doubles per cell (ghosts included) that allocate() reserves.
+  static long long components_per_cell(int dim, const VariableLayout& layout, bool need_accumulator);
+  // Doubles actually held by the views (for tests of the estimate).
+  long long allocated_doubles() const;
 };
 
 FieldView make_field(const char* label, const BlockGrid& grid, int ncomp);

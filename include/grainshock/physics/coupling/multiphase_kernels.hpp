@@ -69,7 +69,8 @@ struct MixtureToPrimitive {
       for (int d = 0; d < vars.dim; ++d)
         W(b, vars.prim_bin_velocity(l, d), k, j, i) = present ? U(b, vars.bin_momentum(l, d), k, j, i) / arho : 0.0;
       const double theta = present ? (2.0 / 3.0) * U(b, vars.bin_pte(l), k, j, i) / arho : 0.0;
-      W(b, vars.prim_theta(l), k, j, i) = theta > 0.0 ? theta : 0.0;
+      // Round-off below zero reads as 0; a NaN stays NaN for the admissibility check.
+      W(b, vars.prim_theta(l), k, j, i) = theta < 0.0 ? 0.0 : theta;
       W(b, vars.prim_temperature(l), k, j, i) =
           present ? U(b, vars.bin_internal(l), k, j, i) / (arho * bins.mat[l].cv) : T_gas;
     }
