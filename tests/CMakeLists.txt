@@ -40,3 +40,14 @@ add_test(NAME tools.xdmf_consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/to
 set_tests_properties(tools.xdmf_consistency PROPERTIES LABELS system)
 add_test(NAME tools.plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plots.sh $<TARGET_FILE:grainshock>)
 set_tests_properties(tools.plots PROPERTIES LABELS system)
+
+# Hardening: a fixed-seed deck fuzzer (a few hundred mutated decks through
+# --check and a short run) and fault injection on the output (kill -9, a
+# full tmpfs, a file-size limit, SIGINT/SIGTERM). Longer fuzzing:
+# tests/fuzz/run_long_fuzz.sh.
+add_test(NAME fuzz.decks COMMAND ${PROJECT_SOURCE_DIR}/tools/gs_python ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/deck_fuzzer.py
+         --binary $<TARGET_FILE:grainshock> --count 300 --seed 1)
+set_tests_properties(fuzz.decks PROPERTIES LABELS system TIMEOUT 600)
+add_test(NAME faults.output COMMAND ${PROJECT_SOURCE_DIR}/tools/gs_python
+         ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_injection.py --binary $<TARGET_FILE:grainshock> --seed 1)
+set_tests_properties(faults.output PROPERTIES LABELS system TIMEOUT 600)

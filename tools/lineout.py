@@ -54,6 +54,10 @@ def _attr_int(attrs, name, default=None):
 def open_h5(path):
     if not os.path.exists(path):
         raise GsError("file not found: %s" % path)
+    if path.endswith(".tmp"):
+        # grainshock writes each file under this name first; one still here
+        # is from a write that never finished.
+        raise GsError("%s is the temporary of an unfinished write; use the final .h5 files" % path)
     try:
         return h5py.File(path, "r")
     except OSError as exc:

@@ -29,13 +29,18 @@ from lineout import GsError, field_names, get_field, open_h5, read_mesh  # noqa:
 
 def _deck(f):
     """The resolved deck stored in the file as a dict, or None."""
-    if "deck" not in f.attrs:
+    # A dataset always (an attribute cannot hold a deck over 64 kB); older
+    # files have only the attribute.
+    if "deck" in f:
+        raw = f["deck"][()]
+    elif "deck" in f.attrs:
+        raw = f.attrs["deck"]
+    else:
         return None
     try:
         import yaml
     except ImportError:
         return None
-    raw = f.attrs["deck"]
     if isinstance(raw, bytes):
         raw = raw.decode("utf-8", "replace")
     elif not isinstance(raw, str):

@@ -39,6 +39,12 @@ constexpr double kTargetSnap = 1e-6;
 
 std::string signal_name(int s) { return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : std::to_string(s); }
 
+std::string seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g s", t);
+  return buf;
+}
+
 }  // namespace
 
 RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
@@ -75,7 +81,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
   auto stop_if_interrupted = [&]() {
     if (const int s = pending_interrupt())
       throw Interrupted(s, "interrupted by " + signal_name(s) + " at step " + std::to_string(sim.step()) +
-                               ", t = " + std::to_string(sim.time()) + " s; the output written so far is complete (" +
+                               ", t = " + seconds(sim.time()) + "; the output written so far is complete (" +
                                std::to_string(summary.outputs) + " snapshot(s), the last " + last_written +
                                ") and history.csv ends at a whole row");
   };
@@ -107,7 +113,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
     }
     if (!stalled.empty()) {
       write_output();
-      throw RunError(stalled + " (the state at t = " + std::to_string(sim.time()) + " s is in " + last_written + ")");
+      throw RunError(stalled + " (the state at t = " + seconds(sim.time()) + " is in " + last_written + ")");
     }
     if (sim.time() >= next_output && sim.time() < cfg.t_end) {
       write_output();

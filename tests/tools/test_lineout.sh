@@ -108,6 +108,9 @@ if grep -qF "gas.rho" "$tmp/err" && grep -qF "gas.p" "$tmp/err"; then
 else
   fail "unknown-field message does not list available fields: $(cat "$tmp/err")"
 fi
+cp "$h5" "$tmp/torn.00003.h5.tmp"
+expect_error "temporary of an unfinished write" "temporary of an unfinished write" \
+  "$tools/lineout" "$tmp/torn.00003.h5.tmp" gas.rho --from 0,0.375 --to 1,0.375 --n 5
 expect_error "point outside the domain" "outside the domain" \
   "$tools/lineout" "$h5" gas.rho --from 0,0.375 --to 1.5,0.375 --n 5
 expect_error "negative start point outside" "outside the domain" \
