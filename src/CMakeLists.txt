@@ -6,6 +6,7 @@ add_library(grainshock_lib STATIC
   core/progress.cpp
   diagnostics/conserved_totals.cpp
   diagnostics/run_diagnostics.cpp
+  driver/banner.cpp
   driver/interrupt.cpp
   driver/memory_estimate.cpp
   driver/run_loop.cpp
@@ -14,6 +15,7 @@ add_library(grainshock_lib STATIC
   io/hdf5_writer.cpp
   io/durable_file.cpp
   io/history_csv.cpp
+  io/output_dir.cpp
   io/snapshot.cpp
   io/xdmf_writer.cpp
   mesh/ghost_fill.cpp

@@ -14,10 +14,12 @@
 #include "grainshock/core/error.hpp"
 #include "grainshock/core/kokkos_arguments.hpp"
 #include "grainshock/core/version.hpp"
+#include "grainshock/driver/banner.hpp"
 #include "grainshock/driver/interrupt.hpp"
 #include "grainshock/driver/memory_estimate.hpp"
 #include "grainshock/driver/run_loop.hpp"
 #include "grainshock/driver/simulation.hpp"
+#include "grainshock/io/output_dir.hpp"
 
 namespace {
 
@@ -32,6 +34,8 @@ int report(const char* kind, const std::string& message, int code) {
 }
 
 int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg) {
+  std::fputs(grainshock::startup_banner(cfg, deck).c_str(), stdout);
+  std::fflush(stdout);
   grainshock::Simulation sim(cfg);
   const auto summary = grainshock::run_to_end(sim, deck);
   std::printf("grainshock: %ld steps to t = %.6g s in %.2f s (%.3e cell-updates/s); output in %s\n", summary.steps,
@@ -70,7 +74,7 @@ int main(int argc, char** argv) {
   CLI::App app{"grainshock: compressible gas and granular multiphase flow solver"};
   std::string deck_path;
   std::vector<std::string> overrides;
-  bool check_only = false, print_keys = false, print_version = false, ignore_memory = false;
+  bool check_only = false, print_keys = false, print_version = false, ignore_memory = false, overwrite = false;
   app.add_option("deck", deck_path, "YAML input deck");
   app.add_option("overrides", overrides, "section.key=value overrides, applied after the deck");
   app.add_flag("--check", check_only, "validate the deck, print it fully resolved, and exit");
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
   app.add_flag("--version", print_version, "print the version and exit");
   app.add_flag("--ignore-memory-limit", ignore_memory,
                "run even where the deck's memory estimate exceeds the memory available");
+  app.add_flag("--overwrite", overwrite, "replace the files of an earlier run in output.dir (others are kept)");
   app.allow_extras(false);
   // Kokkos consumes its own --kokkos-* arguments first.
   std::vector<char*> app_args;
@@ -122,6 +127,16 @@ int main(int argc, char** argv) {
   const grainshock::MemoryEstimate need = grainshock::estimate_memory(cfg);
   const std::string shortfall = grainshock::memory_shortfall(need, available, memory_source);
   if (!shortfall.empty() && !ignore_memory) return report("error", deck_path + ": mesh: " + shortfall, kExitInputError);
+  if (const auto earlier = grainshock::run_files_in(cfg.output.dir); !earlier.empty()) {
+    if (!overwrite)
+      return report("error",
+                    deck_path + ": output.dir: '" + cfg.output.dir + "' holds the output of an earlier run (" +
+                        earlier.front() + (earlier.size() > 1 ? " and " + std::to_string(earlier.size() - 1) + " more" : "") +
+                        "); pass --overwrite to replace it, or make output.dir unique with a template such as "
+                        "output.dir=out/{name}-{timestamp}",
+                    kExitInputError);
+    if (!check_only) grainshock::clear_run_files(cfg.output.dir);
+  }
   if (check_only) {
     std::cout << deck.resolved_yaml() << "# memory: " << grainshock::describe_memory(need, available) << "\n";
     return 0;

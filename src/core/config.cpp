@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "grainshock/core/error.hpp"
+#include "grainshock/io/output_dir.hpp"
 #include "grainshock/physics/granular/max_packing.hpp"
 #include "grainshock/problems/shock_jump.hpp"
 
@@ -385,7 +386,13 @@ RunConfig make_run_config(Deck& deck) {
   cfg.cfl = deck.real("numerics.cfl");
   cfg.dt_max = deck.real("numerics.dt_max");
 
-  cfg.output.dir = deck.string("output.dir");
+  cfg.output.dir = expand_output_dir(deck.string("output.dir"), [&](const std::string& key) {
+    const YAML::Node n = deck.node(key == "name" ? "problem.name" : key);
+    if (!n || !n.IsScalar())
+      deck.fail("output.dir", "the template names '{" + key + "}', which is not a key with a value in the deck "
+                              "(expected {timestamp}, {name} or a deck key such as {granular.bins[0].diameter})");
+    return n.Scalar();
+  });
   cfg.output.basename = deck.has("output.basename") ? deck.string("output.basename") : "";
   if (cfg.output.basename.empty()) {
     cfg.output.basename = cfg.name;

@@ -225,6 +225,12 @@ class Validator {
       }
       case KeyType::IntList:
       case KeyType::RealList: {
+        // A scalar stands for the list of one entry (mesh.cells: 100 in 1D).
+        if (n.IsScalar() && spec.min_len <= 1) {
+          YAML::Node one(YAML::NodeType::Sequence);
+          one.push_back(YAML::Clone(n));
+          n = one;
+        }
         const bool shape = n.IsSequence() && static_cast<int>(n.size()) >= spec.min_len &&
                            static_cast<int>(n.size()) <= spec.max_len;
         expect(shape, n, spec, shown, n.IsSequence() ? "a list of " + std::to_string(n.size()) : show(n));
@@ -344,34 +350,114 @@ Deck Deck::from_string(const std::string& yaml_text, const std::string& name,
   if (deck.root_.IsNull()) deck.root_ = YAML::Node(YAML::NodeType::Map);
   if (!deck.root_.IsMap()) throw InputError(name, "", "expected a YAML map of sections at the top level");
 
-  std::vector<std::string> all_keys;
-  for (const auto& k : deck_schema())
-    if (k.path.find("[]") == std::string::npos) all_keys.push_back(k.path);
-  for (const auto& ov : overrides) {
-    const std::string origin = "command line override '" + ov + "'";
-    const auto eq = ov.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError(origin, "", "expected section.key=value");
-    const std::string path = ov.substr(0, eq);
-    const KeySpec* spec = find_key(path);
-    if (spec && (spec->type == KeyType::Section || spec->type == KeyType::SectionList))
-      throw InputError(origin, path, "is a section; override its keys one at a time (lists of sections only in the deck)");
-    if (!spec) {
-      const std::string near = closest_match(path, all_keys);
-      throw InputError(origin, path, "unknown key" + (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
-    }
-    YAML::Node value;
-    try {
-      value = YAML::Load(ov.substr(eq + 1));
-      check_yaml_structure(value, origin, path);
-    } catch (const YAML::ParserException& e) {
-      throw InputError(origin, path, "value is not valid YAML: " + e.msg);
-    }
-    deck.set(path, value);
-    deck.override_origin_[path] = ov;
-  }
+  for (const auto& ov : overrides) deck.apply_override(ov);
   Validator(name, deck.override_origin_).check_section(deck.root_, "", "");
   return deck;
+}
+
+namespace {
+
+// One step of an override path: a key, and an index where it names a list entry.
+struct PathStep {
+  std::string key;
+  long index = -1;
+};
+
+// "granular.bins[1].diameter" -> {granular}, {bins, 1}, {diameter}; empty on
+// a malformed path.
+std::vector<PathStep> parse_override_path(const std::string& path) {
+  std::vector<PathStep> steps;
+  for (const auto& part : split_path(path)) {
+    PathStep step;
+    const auto open = part.find('[');
+    step.key = part.substr(0, open);
+    if (step.key.empty() || step.key.find(']') != std::string::npos) return {};
+    if (open != std::string::npos) {
+      const std::string digits = part.substr(open + 1, part.size() - open - 2);
+      if (part.back() != ']' || digits.empty() || digits.size() > 6 ||
+          digits.find_first_not_of("0123456789") != std::string::npos)
+        return {};
+      step.index = std::stol(digits);
+    }
+    steps.push_back(step);
+  }
+  if (!path.empty() && path.back() == '.') return {};
+  return steps;
+}
+
+std::string schema_path_of(const std::vector<PathStep>& steps) {
+  std::string out;
+  for (const auto& s : steps) out += (out.empty() ? "" : ".") + s.key + (s.index >= 0 ? "[]" : "");
+  return out;
+}
+
+}  // namespace
+
+void Deck::apply_override(const std::string& ov) {
+  const std::string origin = "command line override '" + ov + "'";
+  const auto eq = ov.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError(origin, "", "expected section.key=value");
+  const std::string path = ov.substr(0, eq);
+  const auto steps = parse_override_path(path);
+  if (steps.empty())
+    throw InputError(origin, path, "expected a key path such as mesh.cells or granular.bins[0].diameter");
+  const std::string schema_path = schema_path_of(steps);
+  const KeySpec* spec = find_key(schema_path);
+  if (!spec && steps.back().index >= 0) {
+    // A whole entry of a list (mesh.cells[1], granular.bins[0]={...}) is
+    // checked with its list.
+    const KeySpec* list = find_key(schema_path.substr(0, schema_path.size() - 2));
+    const bool is_list = list && (list->type == KeyType::IntList || list->type == KeyType::RealList ||
+                                  list->type == KeyType::SectionList);
+    if (is_list) spec = list;
+  }
+  if (!spec) {
+    std::vector<std::string> all_keys;
+    for (const auto& k : deck_schema()) all_keys.push_back(k.path);
+    const std::string near = closest_match(schema_path, all_keys);
+    throw InputError(origin, path, "unknown key" + (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(ov.substr(eq + 1));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(origin, path, "value is not valid YAML: " + e.msg);
+  }
+  check_yaml_structure(value, origin, path);
+  // Walk (creating maps where the deck has none) to the parent of the key.
+  YAML::Node cur = root_;
+  std::string shown;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const PathStep& step = steps[i];
+    shown += (shown.empty() ? "" : ".") + step.key;
+    const bool last = i + 1 == steps.size();
+    if (step.index < 0 && last) {
+      cur[step.key] = value;
+      break;
+    }
+    if (step.index < 0) {
+      if (!cur[step.key] || !cur[step.key].IsMap()) cur[step.key] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[step.key];
+      cur.reset(next);
+      continue;
+    }
+    const YAML::Node list = cur[step.key];
+    const long n = list && list.IsSequence() ? static_cast<long>(list.size()) : 0;
+    if (step.index >= n)
+      throw InputError(origin, path,
+                       "'" + shown + "' has " + std::to_string(n) + " entries in the deck; expected an index below " +
+                           std::to_string(n) + " (set the whole list with " + shown + "=[...])");
+    shown += "[" + std::to_string(step.index) + "]";
+    if (last) {
+      YAML::Node entry = list[step.index];
+      entry = value;
+      break;
+    }
+    YAML::Node next = list[step.index];
+    if (!next.IsMap()) next = YAML::Node(YAML::NodeType::Map);
+    cur.reset(next);
+  }
+  override_origin_[path] = ov;
 }
 
 void Deck::set(const std::string& path, const YAML::Node& value) {
@@ -395,10 +481,21 @@ YAML::Node Deck::node(const std::string& path) const {
   // Const lookups so that a missing key is not created in the tree.
   YAML::Node at(root_);
   for (const auto& part : split_path(path)) {
+    // "bins[1]": the key, then the list entry.
+    const auto open = part.find('[');
     const YAML::Node& parent = at;
-    const YAML::Node next = parent[part];
+    YAML::Node next = parent[part.substr(0, open)];
     // A default-constructed Node is a defined null; missing must test false.
     if (!next) return YAML::Node(YAML::NodeType::Undefined);
+    if (open != std::string::npos) {
+      const std::string digits = part.substr(open + 1, part.size() - open - 2);
+      const bool valid = part.back() == ']' && !digits.empty() && digits.size() < 7 &&
+                         digits.find_first_not_of("0123456789") == std::string::npos;
+      if (!valid || !next.IsSequence() || std::stoul(digits) >= next.size())
+        return YAML::Node(YAML::NodeType::Undefined);
+      const YAML::Node& list = next;
+      next.reset(list[std::stoul(digits)]);
+    }
     at.reset(next);
   }
   return at;

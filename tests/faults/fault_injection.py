@@ -341,7 +341,8 @@ def rerun_case(work, killed):
     """The same deck, a few steps, into a copy of the killed run's output with the most *.tmp left.
     gs_out.before keeps that state for the reproducer."""
     source = max(killed, key=lambda c: (len(list(c.out.glob("*.tmp"))), c.out.exists()))
-    case = new_case(work, "kill-rerun", LONG_RUN + [f"problem.max_steps={RERUN_STEPS}"])
+    # The killed run's final files are another run's output: --overwrite replaces them.
+    case = new_case(work, "kill-rerun", LONG_RUN + [f"problem.max_steps={RERUN_STEPS}", "--overwrite"])
     source.out.mkdir(exist_ok=True)
     shutil.copytree(source.out, case.out)
     shutil.copytree(source.out, case.folder / "gs_out.before")

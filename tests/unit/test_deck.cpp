@@ -81,7 +81,8 @@ TEST(Deck, UnknownKeySuggestsClosest) {
 TEST(Deck, WrongTypeNamesExpected) {
   const std::string e = error_of(replace(kGood, "dim: 1", "dim: one"));
   EXPECT_NE(e.find("deck.yaml:3: mesh.dim: expected an integer >= 1 and <= 3, got 'one'"), std::string::npos) << e;
-  const std::string l = error_of(replace(kGood, "cells: [100]", "cells: 100"));
+  // (A scalar is a list of one: tests/unit/test_deck_overrides.cpp.)
+  const std::string l = error_of(replace(kGood, "cells: [100]", "cells: {n: 100}"));
   EXPECT_NE(l.find("mesh.cells: expected a list of 1-3 integers"), std::string::npos) << l;
   const std::string f = error_of(replace(kGood, "cells: [100]", "cells: [10.5]"));
   EXPECT_NE(f.find("mesh.cells[0]: expected a list"), std::string::npos) << f;

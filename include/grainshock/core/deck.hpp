@@ -40,6 +40,10 @@ class Deck {
   std::string where(const YAML::Node& node) const;
   [[noreturn]] void fail(const std::string& path, const std::string& message) const;
 
+  // Applies one "path=value" override: path may index list entries
+  // (granular.bins[1].diameter) and name whole sections or lists (the value
+  // is then a YAML flow map or list that replaces them).
+  void apply_override(const std::string& override_text);
   // Sets a resolved value (used for defaults computed from other keys).
   void set(const std::string& path, const YAML::Node& value);
 

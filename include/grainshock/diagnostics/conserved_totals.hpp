@@ -22,7 +22,13 @@ struct ConservedTotalsKernel {
   KOKKOS_INLINE_FUNCTION void init(value_type sum) const {
     for (int c = 0; c < value_count; ++c) sum[c] = 0;
   }
+  // Kokkos 4 calls the plain join; Kokkos 3.4 looks for the volatile one.
+  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const { join_into(dst, src); }
   KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+    join_into(dst, src);
+  }
+  template <class Dst, class Src>
+  KOKKOS_INLINE_FUNCTION void join_into(Dst dst, Src src) const {
     for (int c = 0; c < value_count; ++c) dst[c] += src[c];
   }
 };

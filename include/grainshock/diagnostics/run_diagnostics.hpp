@@ -52,7 +52,13 @@ struct MixtureDiagnosticsKernel {
   KOKKOS_INLINE_FUNCTION void init(value_type v) const {
     for (int c = 0; c < value_count; ++c) v[c] = c < edge(0) ? 0.0 : -1e300;
   }
+  // Kokkos 4 calls the plain join; Kokkos 3.4 looks for the volatile one.
+  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const { join_into(dst, src); }
   KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+    join_into(dst, src);
+  }
+  template <class Dst, class Src>
+  KOKKOS_INLINE_FUNCTION void join_into(Dst dst, Src src) const {
     for (int c = 0; c < edge(0); ++c) dst[c] += src[c];
     for (int c = edge(0); c < value_count; ++c)
       if (src[c] > dst[c]) dst[c] = src[c];
