@@ -14,6 +14,7 @@ add_library(grainshock_lib STATIC
   driver/simulation.cpp
   io/hdf5_writer.cpp
   io/durable_file.cpp
+  io/field_descriptions.cpp
   io/history_csv.cpp
   io/output_dir.cpp
   io/snapshot.cpp

@@ -12,6 +12,7 @@
 #include "grainshock/driver/interrupt.hpp"
 #include "grainshock/driver/stall_detector.hpp"
 #include "grainshock/io/durable_file.hpp"
+#include "grainshock/io/field_descriptions.hpp"
 #include "grainshock/io/hdf5_writer.hpp"
 #include "grainshock/io/history_csv.hpp"
 #include "grainshock/io/xdmf_writer.hpp"
@@ -31,6 +32,18 @@ void echo_deck(const std::string& path, const Deck& deck) {
   std::string text = "# resolved deck of " + deck.file();
   for (const auto& o : deck.overrides()) text += " " + o;
   write_file_durably(path, text + "\n" + deck.resolved_yaml(), "deck echo");
+}
+
+// name,units,description of every history.csv column, for tools and readers.
+std::string history_column_table(const std::vector<std::string>& columns, int dim) {
+  std::string table = "name,units,description\n";
+  std::vector<std::string> all = {"step", "time", "dt"};
+  all.insert(all.end(), columns.begin(), columns.end());
+  for (const auto& c : all) {
+    const Described d = describe_history_column(c, dim);
+    table += c + "," + d.units + ",\"" + d.description + "\"\n";
+  }
+  return table;
 }
 
 // A step planned to end within this fraction of itself past a target is
@@ -63,7 +76,10 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
   RunMetadata meta{deck.resolved_yaml(), version()};
   XdmfIndex xdmf(base + ".xdmf");
   auto record = [&]() { return history_row(sim, oc.edge_alpha).values; };
-  HistoryCsv history((std::filesystem::path(oc.dir) / "history.csv").string(), history_row(sim, oc.edge_alpha).names);
+  const std::vector<std::string> columns = history_row(sim, oc.edge_alpha).names;
+  HistoryCsv history((std::filesystem::path(oc.dir) / "history.csv").string(), columns);
+  write_file_durably((std::filesystem::path(oc.dir) / "history.columns.csv").string(),
+                     history_column_table(columns, cfg.grid.dim), "history column table");
   RunSummary summary;
   summary.output_dir = oc.dir;
   std::string last_written = "none";

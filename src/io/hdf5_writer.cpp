@@ -7,6 +7,7 @@
 
 #include "grainshock/core/error.hpp"
 #include "grainshock/io/durable_file.hpp"
+#include "grainshock/io/field_descriptions.hpp"
 
 namespace grainshock {
 
@@ -25,22 +26,32 @@ void check(herr_t status, const std::string& what, const std::string& path) {
   if (status < 0) throw RunError("HDF5: cannot write " + what + " to " + path);
 }
 
+void write_string_attribute(hid_t obj, const char* name, const std::string& value, const std::string& path);
+
+void describe(hid_t obj, const Described& what, const std::string& path) {
+  write_string_attribute(obj, "units", what.units, path);
+  write_string_attribute(obj, "description", what.description, path);
+}
+
 void write_dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, const double* data,
-                   const std::string& path) {
+                   const Described& what, const std::string& path) {
   H5Handle space{H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose};
   H5Handle set{H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                H5Dclose};
   if (set.id < 0) throw RunError("HDF5: cannot create dataset " + name + " in " + path);
   check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name, path);
+  describe(set.id, what, path);
 }
 
-void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const std::string& path) {
+void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const Described& what,
+                       const std::string& path) {
   const hsize_t n = data.size();
   H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
   H5Handle set{H5Dcreate2(parent, name.c_str(), H5T_STD_I32LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                H5Dclose};
   if (set.id < 0) throw RunError("HDF5: cannot create dataset " + name + " in " + path);
   check(H5Dwrite(set.id, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name, path);
+  describe(set.id, what, path);
 }
 
 template <class T>
@@ -54,7 +65,8 @@ void write_attribute(hid_t obj, const char* name, hid_t file_type, hid_t mem_typ
 
 constexpr size_t kMaxAttributeBytes = 60000;
 
-void write_string_dataset(hid_t parent, const char* name, const std::string& value, const std::string& path) {
+void write_string_dataset(hid_t parent, const char* name, const std::string& value, const Described& what,
+                          const std::string& path) {
   H5Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
   check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name, path);
   check(H5Tset_strpad(type.id, H5T_STR_NULLTERM), name, path);
@@ -62,6 +74,7 @@ void write_string_dataset(hid_t parent, const char* name, const std::string& val
   H5Handle set{H5Dcreate2(parent, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
   if (set.id < 0) throw RunError(std::string("HDF5: cannot create dataset ") + name + " in " + path);
   check(H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? "" : value.c_str()), name, path);
+  describe(set.id, what, path);
 }
 
 void write_string_attribute(hid_t obj, const char* name, const std::string& value, const std::string& path) {
@@ -97,15 +110,41 @@ void write_blocks(hid_t file, const BlockGrid& g, const std::string& path) {
   const hsize_t nbh = nb;
   H5Handle blocks{make_group(file, "blocks"), H5Gclose};
   if (blocks.id < 0) throw RunError("HDF5: cannot create /blocks in " + path);
-  write_dataset(blocks.id, "lower", {nbh, 3}, lower.data(), path);
-  write_dataset(blocks.id, "upper", {nbh, 3}, upper.data(), path);
-  write_dataset(blocks.id, "cell_size", {nbh, 3}, size.data(), path);
-  write_int_dataset(blocks.id, "level", std::vector<int>(nb, 0), path);
+  write_dataset(blocks.id, "lower", {nbh, 3}, lower.data(), {"m", "lower corner of each block (x, y, z)"}, path);
+  write_dataset(blocks.id, "upper", {nbh, 3}, upper.data(), {"m", "upper corner of each block (x, y, z)"}, path);
+  write_dataset(blocks.id, "cell_size", {nbh, 3}, size.data(),
+                {"m", "cell size of each block (x, y, z; the domain extent in inactive dimensions)"}, path);
+  write_int_dataset(blocks.id, "level", std::vector<int>(nb, 0), {"1", "refinement level of each block (0: coarsest)"},
+                    path);
   H5Handle cgroup{make_group(file, "coordinates"), H5Gclose};
   if (cgroup.id < 0) throw RunError("HDF5: cannot create /coordinates in " + path);
   const char* names[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d)
-    write_dataset(cgroup.id, names[d], {nbh, static_cast<hsize_t>(g.cells[d])}, coords[d].data(), path);
+    write_dataset(cgroup.id, names[d], {nbh, static_cast<hsize_t>(g.cells[d])}, coords[d].data(),
+                  {"m", std::string("cell-centre ") + names[d] + " coordinate of each block's cells"}, path);
+}
+
+// The particle bins' names and materials, one entry per bin in field order.
+void write_bins(hid_t file, const Snapshot& snap, const std::string& path) {
+  const int n = snap.bins.n;
+  if (n == 0) return;
+  H5Handle group{make_group(file, "bins"), H5Gclose};
+  if (group.id < 0) throw RunError("HDF5: cannot create /bins in " + path);
+  std::string names;
+  for (int l = 0; l < n; ++l) names += (l ? "\n" : "") + snap.bin_names[l];
+  write_string_dataset(group.id, "names", names, {"", "bin names, one per line (field binN is line N)"}, path);
+  std::vector<double> d(n), rho(n), e(n), cv(n);
+  for (int l = 0; l < n; ++l) {
+    d[l] = snap.bins.mat[l].diameter;
+    rho[l] = snap.bins.mat[l].density;
+    e[l] = snap.bins.mat[l].restitution;
+    cv[l] = snap.bins.mat[l].cv;
+  }
+  const std::vector<hsize_t> dims = {static_cast<hsize_t>(n)};
+  write_dataset(group.id, "diameter", dims, d.data(), {"m", "grain diameter"}, path);
+  write_dataset(group.id, "density", dims, rho.data(), {"kg/m^3", "grain material density"}, path);
+  write_dataset(group.id, "restitution", dims, e.data(), {"1", "coefficient of restitution"}, path);
+  write_dataset(group.id, "cv", dims, cv.data(), {"J/(kg K)", "specific heat of the grain material"}, path);
 }
 
 }  // namespace
@@ -133,7 +172,7 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
     write_attribute(file.id, "block_cells", H5T_STD_I32LE, H5T_NATIVE_INT, cells, 3, path);
     // Attributes hold at most 64 kB: the deck always goes in a dataset, and
     // also in the attribute where it fits (older readers look there).
-    write_string_dataset(file.id, "deck", meta.deck_yaml, path);
+    write_string_dataset(file.id, "deck", meta.deck_yaml, {"", "the resolved deck of the run (YAML)"}, path);
     if (meta.deck_yaml.size() < kMaxAttributeBytes) write_string_attribute(file.id, "deck", meta.deck_yaml, path);
     write_string_attribute(file.id, "version", meta.version, path);
     write_blocks(file.id, g, path);
@@ -141,7 +180,9 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
     if (fields.id < 0) throw RunError("HDF5: cannot create /fields in " + path);
     const std::vector<hsize_t> dims = {static_cast<hsize_t>(g.num_blocks()), static_cast<hsize_t>(g.cells[2]),
                                        static_cast<hsize_t>(g.cells[1]), static_cast<hsize_t>(g.cells[0])};
-    for (size_t f = 0; f < snap.names.size(); ++f) write_dataset(fields.id, snap.names[f], dims, snap.values[f].data(), path);
+    for (size_t f = 0; f < snap.names.size(); ++f)
+      write_dataset(fields.id, snap.names[f], dims, snap.values[f].data(), describe_field(snap.names[f]), path);
+    write_bins(file.id, snap, path);
     check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), "the file image", path);
     const ssize_t size = H5Fget_file_image(file.id, nullptr, 0);
     if (size <= 0) throw RunError("HDF5: cannot size the file image of " + path);

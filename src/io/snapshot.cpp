@@ -31,6 +31,8 @@ Snapshot take_snapshot(Simulation& sim) {
   s.step = sim.step();
   s.grid = g;
   s.names = snapshot_field_names(v);
+  s.bins = sim.config().granular.bins;
+  s.bin_names = sim.config().granular.names;
   const size_t per_block = static_cast<size_t>(g.cells[0]) * g.cells[1] * g.cells[2];
   s.values.assign(s.names.size(), std::vector<double>(per_block * g.num_blocks()));
   const auto& eos = sim.config().eos;

@@ -1,5 +1,6 @@
 #include "grainshock/io/xdmf_writer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -26,50 +27,71 @@ std::string xml_escaped(const std::string& s) {
   return out;
 }
 
-// Geometry of one block in XDMF's slowest-first order (z y x).
+// One selection out of an HDF5 dataset, written so that all of ParaView's
+// XDMF readers read it (see the header): `Type="HyperSlab"` with the
+// selection and the whole dataset as children (XDMFReader), and the same
+// selection as the item's own text in Xdmf3's `file:/path|start:stride:count:dims`
+// form (Xdmf3ReaderS/T, which read a `Format="HDF"` item when it has no
+// `ItemType`). Arguments are in the dataset's (slowest-first) order.
+void hyperslab_xml(std::ostringstream& x, const std::string& indent, const std::string& h5, const std::string& dataset,
+                   const std::vector<long>& start, const std::vector<long>& count, const std::vector<long>& shape,
+                   const char* number_type, int precision) {
+  auto joined = [](const std::vector<long>& v) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + std::to_string(v[i]);
+    return s;
+  };
+  const std::vector<long> stride(start.size(), 1);
+  std::vector<long> selected;  // the item's shape: the selection without the block axis
+  for (size_t i = 1; i < count.size(); ++i) selected.push_back(count[i]);
+  if (selected.empty()) selected.push_back(1);
+  const std::string type = std::string("NumberType=\"") + number_type + "\" Precision=\"" + std::to_string(precision) +
+                           "\"";
+  x << indent << "<DataItem Type=\"HyperSlab\" Dimensions=\"" << joined(selected) << "\" " << type
+    << " Format=\"HDF\">" << h5 << ":" << dataset << "|" << joined(start) << ":" << joined(stride) << ":"
+    << joined(count) << ":" << joined(shape) << "\n"
+    << indent << "  <DataItem Dimensions=\"3 " << start.size() << "\" NumberType=\"Int\" Format=\"XML\">"
+    << joined(start) << " " << joined(stride) << " " << joined(count) << "</DataItem>\n"
+    << indent << "  <DataItem Dimensions=\"" << joined(shape) << "\" " << type << " Format=\"HDF\">" << h5 << ":"
+    << dataset << "</DataItem>\n"
+    << indent << "</DataItem>\n";
+}
+
+// One block as a 3D grid: 1D and 2D runs are one cell thick in the inactive
+// directions, so mesh x, y, z land on ParaView's X, Y, Z.
 std::string block_grid_xml(const std::string& h5, const Snapshot& s, int b) {
   const BlockGrid& g = s.grid;
   int bc[3];
   g.block_coords(b, bc);
+  double thin = g.dx[0];
+  for (int d = 1; d < g.dim; ++d) thin = std::min(thin, g.dx[d]);
   double origin[3], dx[3];
   for (int d = 0; d < 3; ++d) {
-    origin[d] = d < g.dim ? g.lower[d] + bc[d] * g.cells[d] * g.dx[d] : 0.0;
-    dx[d] = d < g.dim ? g.dx[d] : g.dx[0];
+    origin[d] = d < g.dim ? g.lower[d] + bc[d] * g.cells[d] * g.dx[d] : g.lower[d];
+    dx[d] = d < g.dim ? g.dx[d] : thin;
   }
-  const int nb = g.num_blocks();
+  const long nb = g.num_blocks();
+  const long nz = g.cells[2], ny = g.cells[1], nx = g.cells[0];
   std::ostringstream x;
   x.precision(17);
-  const bool three = g.dim == 3;
-  x << "      <Grid Name=\"block" << b << "\" GridType=\"Uniform\">\n";
-  if (three) {
-    x << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << g.cells[2] + 1 << " " << g.cells[1] + 1
-      << " " << g.cells[0] + 1 << "\"/>\n"
-      << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
-      << "          <DataItem Dimensions=\"3\" Format=\"XML\">" << origin[2] << " " << origin[1] << " " << origin[0]
-      << "</DataItem>\n"
-      << "          <DataItem Dimensions=\"3\" Format=\"XML\">" << dx[2] << " " << dx[1] << " " << dx[0]
-      << "</DataItem>\n";
-  } else {
-    // 1D runs are shown as a strip one cell thick.
-    x << "        <Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"" << g.cells[1] + 1 << " " << g.cells[0] + 1
-      << "\"/>\n"
-      << "        <Geometry GeometryType=\"ORIGIN_DXDY\">\n"
-      << "          <DataItem Dimensions=\"2\" Format=\"XML\">" << origin[1] << " " << origin[0] << "</DataItem>\n"
-      << "          <DataItem Dimensions=\"2\" Format=\"XML\">" << dx[1] << " " << dx[0] << "</DataItem>\n";
-  }
-  x << "        </Geometry>\n";
-  const std::string cell_dims = three ? std::to_string(g.cells[2]) + " " + std::to_string(g.cells[1]) + " " +
-                                            std::to_string(g.cells[0])
-                                      : std::to_string(g.cells[1]) + " " + std::to_string(g.cells[0]);
+  x << "      <Grid Name=\"block" << b << "\" GridType=\"Uniform\">\n"
+    << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << nz + 1 << " " << ny + 1 << " " << nx + 1
+    << "\"/>\n"
+    << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+    << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">" << origin[2] << " "
+    << origin[1] << " " << origin[0] << "</DataItem>\n"
+    << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">" << dx[2] << " "
+    << dx[1] << " " << dx[0] << "</DataItem>\n"
+    << "        </Geometry>\n";
+  // Refinement level of the block, from the HDF5 file (field data in ParaView).
+  x << "        <Attribute Name=\"level\" AttributeType=\"Scalar\" Center=\"Grid\">\n";
+  hyperslab_xml(x, "          ", h5, "/blocks/level", {b}, {1}, {nb}, "Int", 4);
+  x << "        </Attribute>\n";
   for (const auto& name : s.names) {
-    x << "        <Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-      << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << cell_dims << "\" Type=\"HyperSlab\">\n"
-      << "            <DataItem Dimensions=\"3 4\" Format=\"XML\">" << b << " 0 0 0 1 1 1 1 1 " << g.cells[2] << " "
-      << g.cells[1] << " " << g.cells[0] << "</DataItem>\n"
-      << "            <DataItem Dimensions=\"" << nb << " " << g.cells[2] << " " << g.cells[1] << " " << g.cells[0]
-      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/fields/" << name << "</DataItem>\n"
-      << "          </DataItem>\n"
-      << "        </Attribute>\n";
+    const std::string n = xml_escaped(name);
+    x << "        <Attribute Name=\"" << n << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+    hyperslab_xml(x, "          ", h5, "/fields/" + n, {b, 0, 0, 0}, {1, nz, ny, nx}, {nb, nz, ny, nx}, "Float", 8);
+    x << "        </Attribute>\n";
   }
   x << "      </Grid>\n";
   return x.str();
@@ -78,6 +100,8 @@ std::string block_grid_xml(const std::string& h5, const Snapshot& s, int b) {
 }  // namespace
 
 void XdmfIndex::add(const std::string& h5_name, const Snapshot& snap) {
+  if (h5_name.find_first_of(":|") != std::string::npos)
+    throw RunError("XDMF index: output file name '" + h5_name + "' contains ':' or '|', which XDMF cannot reference");
   std::ostringstream e;
   e.precision(17);
   e << "    <Grid Name=\"" << xml_escaped(h5_name) << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"

@@ -1,13 +1,17 @@
 // What a user sees running the binary: the start-up banner, and reruns that
 // never silently mix two runs' files (issue: users' side, items 5 and 6).
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -81,5 +85,65 @@ TEST(UserRuns, ATemplatedOutputDirIsUniquePerRun) {
   const Result r = run(kSod + " problem.max_steps=1 'output.dir=" + pattern + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "sod-400" / "sod.00001.h5")) << r.output;
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// Every dataset in an HDF5 file, with whether it has non-missing units and
+// description attributes.
+herr_t collect_dataset(hid_t obj, const char* name, const H5O_info_t* info, void* out) {
+  if (info->type != H5O_TYPE_DATASET) return 0;
+  auto& found = *static_cast<std::vector<std::pair<std::string, bool>>*>(out);
+  const bool described = H5Aexists_by_name(obj, name, "units", H5P_DEFAULT) > 0 &&
+                         H5Aexists_by_name(obj, name, "description", H5P_DEFAULT) > 0;
+  found.emplace_back(name, described);
+  return 0;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST(UserRuns, OutputIsSelfDescribingAndTheReadmeListsEveryField) {
+  const auto dir = temp_dir("described");
+  const auto out = dir / "out";
+  const std::string deck = std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/shock_cloud_1d_case1.yaml";
+  ASSERT_EQ(run(deck + " problem.max_steps=2 mesh.cells=[200] mesh.block_cells=[50] output.dir=" + out.string()).code,
+            0);
+  hid_t file = H5Fopen((out / "shock_cloud_1d_case1.00001.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  std::vector<std::pair<std::string, bool>> datasets;
+  H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets);
+  H5Fclose(file);
+  const std::string readme = read_file(std::string(GRAINSHOCK_SOURCE_DIR) + "/README.md");
+  size_t fields = 0;
+  for (const auto& [name, described] : datasets) {
+    EXPECT_TRUE(described) << name << " lacks units or description";
+    if (name.rfind("fields/", 0) != 0) continue;
+    ++fields;
+    // README names bin fields as binN.<x>.
+    std::string shown = name.substr(7);
+    if (shown.rfind("bin", 0) == 0) shown = "binN" + shown.substr(shown.find('.'));
+    EXPECT_NE(readme.find("`" + shown + "`"), std::string::npos) << "README's field table lacks " << shown;
+  }
+  EXPECT_EQ(fields, 17u);
+  for (const char* group : {"bins/names", "bins/diameter", "bins/density", "deck", "blocks/level"})
+    EXPECT_NE(std::find_if(datasets.begin(), datasets.end(), [&](const auto& d) { return d.first == group; }),
+              datasets.end())
+        << group;
+  // history.columns.csv describes every history.csv column, and the README lists them.
+  std::string header = read_file(out / "history.csv");
+  header = header.substr(0, header.find('\n'));
+  const std::string columns = read_file(out / "history.columns.csv");
+  std::stringstream names(header);
+  for (std::string c; std::getline(names, c, ',');) {
+    EXPECT_NE(columns.find("\n" + c + ","), std::string::npos) << c;
+    std::string shown = c.rfind("bin", 0) == 0 ? "binN" + c.substr(c.find('.')) : c;
+    EXPECT_NE(readme.find("`" + shown + "`"), std::string::npos) << "README's history table lacks " << shown;
+  }
   fs::remove_all(dir);
 }

@@ -14,6 +14,8 @@ struct Snapshot {
   BlockGrid grid;
   std::vector<std::string> names;           // "gas.rho", ...
   std::vector<std::vector<double>> values;  // per field: (block, k, j, i) interior cells
+  BinSet bins;                              // particle materials (bins.n == 0: gas only)
+  std::vector<std::string> bin_names;
 };
 
 // Names of the output fields of a layout, in file order.

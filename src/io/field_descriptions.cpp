@@ -1,0 +1,87 @@
+#include "grainshock/io/field_descriptions.hpp"
+
+#include <map>
+#include <stdexcept>
+
+namespace grainshock {
+
+namespace {
+
+// "bin3.theta" -> ("bin3", "theta"); the bin part is empty for other names.
+std::pair<std::string, std::string> split_bin(const std::string& name) {
+  if (name.rfind("bin", 0) != 0) return {"", name};
+  const auto dot = name.find('.');
+  const std::string number = name.substr(3, dot == std::string::npos ? std::string::npos : dot - 3);
+  if (dot == std::string::npos || number.empty() || number.find_first_not_of("0123456789") != std::string::npos)
+    return {"", name};
+  return {name.substr(0, dot), name.substr(dot + 1)};
+}
+
+// Totals over the domain carry the inactive dimensions' unit length or area.
+std::string per_inactive(const std::string& units, int dim) {
+  if (dim == 3) return units;
+  const std::string u = units.find(' ') == std::string::npos ? units : "(" + units + ")";
+  return u + (dim == 2 ? "/m" : "/m^2");
+}
+
+}  // namespace
+
+Described describe_field(const std::string& name) {
+  static const std::map<std::string, Described> gas = {
+      {"gas.rho", {"kg/m^3", "gas density (per unit volume of gas)"}},
+      {"gas.u", {"m/s", "gas velocity, x component"}},
+      {"gas.v", {"m/s", "gas velocity, y component"}},
+      {"gas.w", {"m/s", "gas velocity, z component"}},
+      {"gas.p", {"Pa", "gas pressure"}},
+      {"gas.T", {"K", "gas temperature"}},
+      {"solid.alpha_total", {"1", "volume fraction of all particle bins together"}},
+  };
+  static const std::map<std::string, Described> bin = {
+      {"alpha", {"1", "volume fraction of the bin"}},
+      {"u", {"m/s", "bin velocity, x component"}},
+      {"v", {"m/s", "bin velocity, y component"}},
+      {"w", {"m/s", "bin velocity, z component"}},
+      {"theta", {"m^2/s^2", "granular temperature Theta of the bin"}},
+      {"T", {"K", "grain temperature of the bin"}},
+      {"p_s", {"Pa", "kinetic-collisional solids pressure of the bin"}},
+      {"p_fric", {"Pa", "solids pressure of the bin including friction"}},
+  };
+  const auto [b, key] = split_bin(name);
+  const auto& table = b.empty() ? gas : bin;
+  const auto it = table.find(key);
+  if (it == table.end()) throw std::invalid_argument("no description of output field '" + name + "'");
+  return b.empty() ? it->second : Described{it->second.units, b + ": " + it->second.description};
+}
+
+Described describe_history_column(const std::string& name, int dim) {
+  static const std::map<std::string, Described> plain = {
+      {"step", {"1", "time step number"}},
+      {"time", {"s", "simulated time"}},
+      {"dt", {"s", "the step just taken (0 in the first row)"}},
+      {"retried_steps", {"1", "steps retried with a smaller dt so far"}},
+  };
+  static const std::map<std::string, Described> totals = {
+      {"mass", {"kg", "total mass of gas and particles"}},
+      {"momentum_x", {"kg m/s", "total momentum of gas and particles, x"}},
+      {"momentum_y", {"kg m/s", "total momentum of gas and particles, y"}},
+      {"momentum_z", {"kg m/s", "total momentum of gas and particles, z"}},
+      {"energy", {"J", "total energy: gas, granular (kinetic, pseudo-thermal, internal)"}},
+      {"solid.clipped_mass", {"kg", "particle mass added back where a stage left it negative, so far"}},
+  };
+  static const std::map<std::string, Described> bin = {
+      {"mass", {"kg", "mass of the bin"}},
+      {"u_mean", {"m/s", "mass-weighted mean x velocity of the bin"}},
+      {"x_min", {"m", "smallest x where the bin's volume fraction exceeds output.edge_alpha (nan: nowhere)"}},
+      {"x_max", {"m", "largest x where the bin's volume fraction exceeds output.edge_alpha (nan: nowhere)"}},
+  };
+  if (const auto p = plain.find(name); p != plain.end()) return p->second;
+  if (const auto t = totals.find(name); t != totals.end())
+    return {per_inactive(t->second.units, dim), t->second.description};
+  const auto [b, key] = split_bin(name);
+  const auto it = bin.find(key);
+  if (b.empty() || it == bin.end()) throw std::invalid_argument("no description of history column '" + name + "'");
+  const bool total = key == "mass";
+  return {total ? per_inactive(it->second.units, dim) : it->second.units, b + ": " + it->second.description};
+}
+
+}  // namespace grainshock
