@@ -25,10 +25,12 @@ import math
 import os
 import sys
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gs_cli import ToolArgumentParser  # noqa: E402
+from gs_cli import ToolArgumentParser, use_scientific_python  # noqa: E402
+
+use_scientific_python()
+import numpy as np  # noqa: E402
 
 try:
     import h5py

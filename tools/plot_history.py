@@ -15,10 +15,12 @@ import csv
 import os
 import sys
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gs_cli import ToolArgumentParser  # noqa: E402
+from gs_cli import ToolArgumentParser, use_scientific_python  # noqa: E402
+
+use_scientific_python()
+import numpy as np  # noqa: E402
 
 
 class GsError(Exception):
@@ -45,6 +47,15 @@ def read_history(path):
     return header, cols
 
 
+
+
+def column_units(history_path):
+    """Units per column from history.columns.csv beside HISTORY_PATH ({} if absent)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(history_path)), "history.columns.csv")
+    if not os.path.exists(path):
+        return {}
+    with open(path, newline="") as fh:
+        return {row["name"]: row["units"] for row in csv.DictReader(fh)}
 
 
 def main(argv=None):
@@ -77,11 +88,12 @@ def main(argv=None):
             raise GsError("python module matplotlib not found; "
                           "'apt-get install python3-matplotlib'")
         t = cols["time"]
+        units = column_units(args.csv)
         fig, axs = plt.subplots(len(names), 1, sharex=True, squeeze=False,
                                 figsize=(7.0, 2.2 * len(names) + 0.6))
         for row, name in enumerate(names):
             v = cols[name]
-            label = name
+            label = "%s [%s]" % (name, units[name]) if units.get(name) else name
             if args.relative:
                 v0 = v[0]
                 if v0 != 0.0:

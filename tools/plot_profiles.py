@@ -16,10 +16,12 @@ import argparse
 import os
 import sys
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gs_cli import ToolArgumentParser  # noqa: E402
+from gs_cli import ToolArgumentParser, use_scientific_python  # noqa: E402
+
+use_scientific_python()
+import numpy as np  # noqa: E402
 from lineout import GsError, get_field, locate, open_h5, read_mesh, sample_field  # noqa: E402
 
 AXES = {"x": 0, "y": 1, "z": 2}
@@ -54,6 +56,12 @@ def profile(f, path, name, axis):
 
 
 
+def field_units(f, name):
+    """The field's `units` attribute as text ("" where the file has none)."""
+    raw = f["fields"][name].attrs.get("units", b"") if "fields" in f and name in f["fields"] else b""
+    return raw.decode("utf-8", "replace") if isinstance(raw, bytes) else str(raw)
+
+
 def main(argv=None):
     ap = ToolArgumentParser(prog="plot_profiles", description=__doc__.split("\n\n")[0])
     ap.add_argument("files", nargs="+", metavar="FILE.h5")
@@ -75,10 +83,13 @@ def main(argv=None):
             raise GsError("python module matplotlib not found; "
                           "'apt-get install python3-matplotlib'")
         curves = []  # (label, {field: (x, v)})
+        units = {}
         for path in args.files:
             with open_h5(path) as f:
                 t = float(np.asarray(f.attrs.get("time", np.nan)).ravel()[0])
                 data = {name: profile(f, path, name, args.axis) for name in fields}
+                for name in fields:
+                    units.setdefault(name, field_units(f, name))
             curves.append(("t=%.6g (%s)" % (t, os.path.basename(path)), data))
 
         fig, axs = plt.subplots(len(fields), 1, sharex=True, squeeze=False,
@@ -88,10 +99,10 @@ def main(argv=None):
             for label, data in curves:
                 x, v = data[name]
                 ax.plot(x, v, marker="." if x.size <= 200 else None, ms=3, lw=1.0, label=label)
-            ax.set_ylabel(name)
+            ax.set_ylabel("%s [%s]" % (name, units[name]) if units.get(name) else name)
             ax.grid(True, alpha=0.3)
         axs[0, 0].legend(fontsize="small")
-        axs[-1, 0].set_xlabel(args.axis)
+        axs[-1, 0].set_xlabel("%s [m]" % args.axis)
         fig.tight_layout()
         try:
             fig.savefig(args.out, dpi=120)

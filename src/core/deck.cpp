@@ -325,11 +325,47 @@ void check_yaml_structure(const YAML::Node& node, const std::string& file, const
   }
 }
 
+// yaml-cpp notices an unclosed '[' or '{' only at the next line it cannot
+// read; the line the user must fix is the one where it was opened (0-based),
+// or -1 when no bracket before `pos` is left open.
+int unclosed_bracket_line(const std::string& text, size_t pos) {
+  std::vector<int> open;
+  int line = 0;
+  char quote = 0;
+  for (size_t i = 0; i < std::min(pos, text.size()); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      continue;
+    }
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      open.push_back(line);
+    } else if ((c == ']' || c == '}') && !open.empty()) {
+      open.pop_back();
+    }
+  }
+  return open.empty() ? -1 : open.back();
+}
+
 YAML::Node parse_one_document(const std::string& text, const std::string& where_prefix) {
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
+    const int opened = e.mark.pos >= 0 ? unclosed_bracket_line(text, static_cast<size_t>(e.mark.pos)) : -1;
+    if (opened >= 0 && opened < e.mark.line) {
+      YAML::Mark at = e.mark;
+      at.line = opened;
+      throw InputError(line_of(where_prefix, at), "",
+                       "not valid YAML: a bracket opened on this line is not closed (" + e.msg + " at line " +
+                           std::to_string(e.mark.line + 1) + ")");
+    }
     throw InputError(line_of(where_prefix, e.mark), "", "not valid YAML: " + e.msg);
   }
   if (docs.size() > 1)

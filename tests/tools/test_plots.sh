@@ -140,6 +140,27 @@ else
   fail "post-shock gas velocity wrong: $out"
 fi
 
+echo "== a Python without numpy hands the tool to gs_python; axes carry units"
+# -S: no site-packages, so numpy and h5py do not import in that interpreter.
+if /usr/bin/python3 -S "$tools/plot_history.py" "$run/history.csv" --columns mass,bin1.mass --out "$tmp/hist_s.png" \
+     2>"$tmp/err" && [ -s "$tmp/hist_s.png" ]; then
+  pass "plot_history run by a Python without numpy"
+else
+  fail "plot_history run by a Python without numpy: $(cat "$tmp/err")"
+fi
+if "$tools/gs_python" - "$run/history.csv" "$tools" <<'PY'
+import os, sys
+sys.path.insert(0, sys.argv[2])
+from plot_history import column_units
+u = column_units(sys.argv[1])
+assert u["time"] == "s" and u["mass"] == "kg/m^2" and u["bin1.u_mean"] == "m/s", u
+PY
+then
+  pass "history units from history.columns.csv"
+else
+  fail "history units from history.columns.csv"
+fi
+
 echo "== errors"
 "$tools/gs_python" "$tools/make_test_h5.py" "$tmp/gas1d.00000.h5" --dim 1 >/dev/null 2>&1
 "$tools/gs_python" "$tools/make_test_h5.py" "$tmp/gas2d.00000.h5" >/dev/null 2>&1

@@ -149,3 +149,11 @@ TEST(DeckHardening, OutputNamesMustBeSafeFileNames) {
   EXPECT_ERROR(error_of(kGood, {"output.dir=out/" + std::string(256, 'd')}), "output.dir: expected a directory path");
   EXPECT_EQ(error_of(kGood, {"problem.name=case-1.5_b+c"}), "");
 }
+
+TEST(DeckHardening, AnUnclosedBracketIsReportedWhereItOpens) {
+  const std::string e = error_of("problem: {t_end: 0.1}\nmesh:\n  dim: [1\n  cells: [100]\n");
+  EXPECT_ERROR(e, "deck.yaml:3: not valid YAML: a bracket opened on this line is not closed");
+  // A bracket inside a quoted string or a comment is not one.
+  const std::string q = error_of("problem: {t_end: 0.1, name: 'a[b'}  # [x\nmesh:\n  dim: 1\n   cells: [100]\n");
+  EXPECT_ERROR(q, "deck.yaml:4: not valid YAML: illegal map value");
+}
