@@ -96,6 +96,13 @@ double gas_T(const MixtureCell& c, const IdealGas& eos, int dim) {
 double bin_T(const BinCell& b, const BinMaterial& m) { return b.internal / (b.alpha_rho * m.cv); }
 double theta_of(const BinCell& b) { return b.pte / (1.5 * b.alpha_rho); }
 
+// Both halves of the solver's Strang split with no transport between them.
+void strang_source_step(MixtureCell& c, const BinMaterial* mat, const IdealGas& eos, const gc::GasTransport& tr,
+                        const gc::SourceSwitches& sw, int dim, double dt) {
+  gc::integrate_sources_half(c, mat, eos, tr, sw, dim, dt, true);
+  gc::integrate_sources_half(c, mat, eos, tr, sw, dim, dt, false);
+}
+
 bool cell_finite(const MixtureCell& c) {
   bool ok = std::isfinite(c.gas.alpha_rho) && std::isfinite(c.gas.energy);
   for (int k = 0; k < 3; ++k) ok = ok && std::isfinite(c.gas.momentum[k]);
@@ -935,7 +942,7 @@ TEST(Pte, ZeroGranularTemperatureOption) {
     EXPECT_NEAR(a.bin[l].internal, s.c.bin[l].internal + s.c.bin[l].pte, 1e-15 * s.c.bin[l].internal + 1e-300);
   }
   for (int step = 0; step < 5; ++step) {
-    gc::integrate_sources_eq429(a, s.mat, s.eos, s.tr, s.sw, dim, 1e-4);
+    strang_source_step(a, s.mat, s.eos, s.tr, s.sw, dim, 1e-4);
     for (int l = 0; l < 8; ++l) EXPECT_EQ(a.bin[l].pte, 0.0);
   }
   EXPECT_NEAR(totals(a, dim).energy, t0.energy, 1e-13 * t0.energy);
@@ -943,7 +950,7 @@ TEST(Pte, ZeroGranularTemperatureOption) {
   MixtureCell b = s.c;
   for (int l = 0; l < 8; ++l) b.bin[l].pte = 0.0;
   s.sw.pte = true;
-  gc::integrate_sources_eq429(b, s.mat, s.eos, s.tr, s.sw, dim, 1e-4);
+  strang_source_step(b, s.mat, s.eos, s.tr, s.sw, dim, 1e-4);
   EXPECT_GT(b.bin[0].pte, 0.0);
 }
 
@@ -987,7 +994,7 @@ TEST(Pte, SlipDrawCannotEmptyTheGas) {
 
 // ------------------------------------------------------------ conservation --
 
-// Eq. 4.29 steps (S_Theta, S_qD, S_Theta, S_qD) with everything on, for 1, 2
+// The solver's source halves (S_Theta S_qD, then S_qD S_Theta) with everything on, for 1, 2
 // and 8 bins with absent bins, dims 1-3, both drag schemes, dt = 2e-5 s
 // (stiff for the 5 um bin): mass unchanged bit for bit, momentum (each
 // component, relative to sum |p|) and total energy (gas total + PTE +
@@ -1009,7 +1016,7 @@ TEST(Conservation, MassMomentumEnergyToRoundOff) {
         set_gas(c, s.mat, s.eos, 1.3, vg, 500);
         const Totals t0 = totals(c, dim);
         MixtureCell a = c;
-        for (int step = 0; step < 5; ++step) gc::integrate_sources_eq429(a, s.mat, s.eos, s.tr, s.sw, dim, 2e-5);
+        for (int step = 0; step < 5; ++step) strang_source_step(a, s.mat, s.eos, s.tr, s.sw, dim, 2e-5);
         const Totals t1 = totals(a, dim);
         ASSERT_TRUE(cell_finite(a));
         EXPECT_EQ(t1.mass, t0.mass);
@@ -1049,7 +1056,7 @@ TEST(Robustness, ThetaZeroAndAbsentBinsGiveNoNaN) {
     if (!slip) set_gas(s.c, s.mat, s.eos, 1.3, std::vector<double>{0, 0, 0}.data(), 500);
     for (int dim = 1; dim <= 3; ++dim) {
       MixtureCell a = s.c;
-      for (int step = 0; step < 3; ++step) gc::integrate_sources_eq429(a, s.mat, s.eos, s.tr, s.sw, dim, 1e-5);
+      for (int step = 0; step < 3; ++step) strang_source_step(a, s.mat, s.eos, s.tr, s.sw, dim, 1e-5);
       EXPECT_TRUE(cell_finite(a));
       EXPECT_TRUE(same_bits(a.bin[2], s.c.bin[2]));
       EXPECT_TRUE(same_bits(a.bin[5], s.c.bin[5]));
@@ -1068,11 +1075,11 @@ TEST(Robustness, ThetaZeroAndAbsentBinsGiveNoNaN) {
   EightBin s(0.0);
   for (int l = 0; l < 8; ++l) s.c.bin[l] = BinCell{};
   MixtureCell a = s.c;
-  gc::integrate_sources_eq429(a, s.mat, s.eos, s.tr, s.sw, 3, 1e-3);
+  strang_source_step(a, s.mat, s.eos, s.tr, s.sw, 3, 1e-3);
   EXPECT_TRUE(cell_finite(a));
   EXPECT_EQ(a.gas.energy, s.c.gas.energy);
   a.nbins = 0;
-  gc::integrate_sources_eq429(a, s.mat, s.eos, s.tr, s.sw, 3, 1e-3);
+  strang_source_step(a, s.mat, s.eos, s.tr, s.sw, 3, 1e-3);
   EXPECT_TRUE(cell_finite(a));
 }
 
@@ -1224,14 +1231,15 @@ TEST(Device, KernelMatchesHost) {
   const gc::SourceSwitches sw = s.sw;
   Kokkos::parallel_for(
       "sources", n, KOKKOS_LAMBDA(const int i) {
-        gc::integrate_sources_eq429(cells(i), mats.data(), eos, tr, sw, dim, 1e-5);
+        gc::integrate_sources_half(cells(i), mats.data(), eos, tr, sw, dim, 1e-5, true);
+        gc::integrate_sources_half(cells(i), mats.data(), eos, tr, sw, dim, 1e-5, false);
       });
   Kokkos::fence();
   Kokkos::deep_copy(hc, cells);
   for (int i = 0; i < n; ++i) {
     MixtureCell h = s.c;
     h.gas.momentum[0] *= 1.0 + 0.01 * i;
-    gc::integrate_sources_eq429(h, s.mat, s.eos, s.tr, s.sw, dim, 1e-5);
+    strang_source_step(h, s.mat, s.eos, s.tr, s.sw, dim, 1e-5);
     EXPECT_NEAR(hc(i).gas.energy, h.gas.energy, 1e-12 * std::fabs(h.gas.energy));
     for (int l = 0; l < 8; ++l) {
       EXPECT_NEAR(hc(i).bin[l].pte, h.bin[l].pte, 1e-12 * std::fabs(h.bin[l].pte) + 1e-300);

@@ -1,7 +1,8 @@
 #pragma once
-// The Strang-split source step (eq. 4.29) on every interior cell: loads the
-// cell's mixture state, applies the drag/heat (S_qD) and pseudo-thermal
-// (S_Theta) integrators in the given order, and stores it back.
+// The Strang-split source step on every interior cell: loads the cell's
+// mixture state, applies one half of the split (integrate_sources_half:
+// drag/heat S_qD and pseudo-thermal S_Theta in the order of that half), and
+// stores it back.
 #include <Kokkos_Core.hpp>
 
 #include "grainshock/physics/coupling/cell_state.hpp"
@@ -57,14 +58,8 @@ struct GranularSources {
       bin.pte = U(b, vars.bin_pte(l), k, j, i);
       bin.internal = U(b, vars.bin_internal(l), k, j, i);
     }
-    const coupling::SourceSwitches& sw = model.switches;
-    if (pte_first) {
-      coupling::integrate_pte(c, model.bins.mat, eos, model.transport, sw, vars.dim, dt, dt);
-      coupling::integrate_drag_heat(c, model.bins.mat, eos, model.transport, sw, vars.dim, dt);
-    } else {
-      coupling::integrate_drag_heat(c, model.bins.mat, eos, model.transport, sw, vars.dim, dt);
-      coupling::integrate_pte(c, model.bins.mat, eos, model.transport, sw, vars.dim, dt, dt);
-    }
+    coupling::integrate_sources_half(c, model.bins.mat, eos, model.transport, model.switches, vars.dim, dt,
+                                     pte_first);
     shed_trace_pte(c, model.bins);
     for (int d = 0; d < vars.dim; ++d) U(b, vars.gas_momentum(d), k, j, i) = c.gas.momentum[d];
     U(b, vars.gas_energy(), k, j, i) = c.gas.energy;

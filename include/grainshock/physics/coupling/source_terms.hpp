@@ -483,18 +483,21 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCell& c,
   c.gas.energy += dE_gas;
 }
 
-// Eq. 4.29 as written: S^{2 dt} = S_qD^dt(S_Theta^dt(S_qD^dt(S_Theta^dt(U)))),
-// i.e. it advances the sources by 2 dt. Each S_Theta is given the dt of the
-// S_qD that follows it for its mean-square-slip factor (4.45).
-// Note: as written this is two Lie steps (first order in the splitting);
-// the symmetric alternative S_Theta^{dt/2} S_qD^{dt} S_Theta^{dt/2} is the
-// caller's to compose if wanted.
-KOKKOS_INLINE_FUNCTION void integrate_sources_eq429(
-    MixtureCell& c, const BinMaterial* mat, const IdealGas& eos,
-    const GasTransport& tr, const SourceSwitches& sw, int dim, double dt) {
-  for (int s = 0; s < 2; ++s) {
+// One half of the solver's symmetric Strang split (S_Theta S_qD | H |
+// S_qD S_Theta, each half over dt): before transport S_Theta sees the slip
+// that the S_qD after it relaxes, and averages |dv|^2 over that drag step
+// (4.45); after transport S_qD comes first and S_Theta takes the relaxed slip
+// as it is. (Eq. 4.29 as printed, S_qD S_Theta S_qD S_Theta, is two Lie steps
+// and first order in the splitting.)
+KOKKOS_INLINE_FUNCTION void integrate_sources_half(MixtureCell& c, const BinMaterial* mat, const IdealGas& eos,
+                                                   const GasTransport& tr, const SourceSwitches& sw, int dim,
+                                                   double dt, bool before_transport) {
+  if (before_transport) {
     integrate_pte(c, mat, eos, tr, sw, dim, dt, dt);
     integrate_drag_heat(c, mat, eos, tr, sw, dim, dt);
+  } else {
+    integrate_drag_heat(c, mat, eos, tr, sw, dim, dt);
+    integrate_pte(c, mat, eos, tr, sw, dim, dt, 0.0);
   }
 }
 
