@@ -51,3 +51,11 @@ set_tests_properties(fuzz.decks PROPERTIES LABELS system TIMEOUT 600)
 add_test(NAME faults.output COMMAND ${PROJECT_SOURCE_DIR}/tools/gs_python
          ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_injection.py --binary $<TARGET_FILE:grainshock> --seed 1)
 set_tests_properties(faults.output PROPERTIES LABELS system TIMEOUT 600)
+
+# Batch sweeps (tools/sweep): locally, and as a job array on a real
+# single-node Slurm that the test starts (scripts/setup_slurm.sh) and stops;
+# the Slurm tier prints SKIP and passes where Slurm cannot be installed.
+add_test(NAME tools.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_sweep.sh $<TARGET_FILE:grainshock>)
+set_tests_properties(tools.sweep PROPERTIES LABELS system TIMEOUT 300)
+add_test(NAME tools.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_slurm.sh $<TARGET_FILE:grainshock>)
+set_tests_properties(tools.sweep_slurm PROPERTIES LABELS slurm TIMEOUT 900 SKIP_REGULAR_EXPRESSION "SKIP")
