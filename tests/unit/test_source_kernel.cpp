@@ -134,3 +134,38 @@ TEST(SourceKernel, BeforeTransportSlipProductionSeesTheDragStepToCome) {
   EXPECT_LT(theta, 0.6 * frozen);
   EXPECT_GT(theta, 0.0);
 }
+
+TEST(ClipNegativeBinMass, OnlyTheMassChangesAndItIsCounted) {
+  grainshock::VariableLayout v;
+  v.dim = 2;
+  v.nbins = 2;
+  grainshock::BlockGrid g;
+  g.dim = 2;
+  g.dx[0] = 0.1;
+  g.dx[1] = 0.2;
+  grainshock::FieldView U("U", 1, v.num_conserved(), 1, 1, 1);
+  auto h = Kokkos::create_mirror_view(U);
+  for (int c = 0; c < v.num_conserved(); ++c) h(0, c, 0, 0, 0) = 1.0 + 0.1 * c;
+  h(0, v.bin_density(1), 0, 0, 0) = -2e-12;
+  h(0, v.bin_momentum(1, 0), 0, 0, 0) = 3e-10;
+  h(0, v.bin_momentum(1, 1), 0, 0, 0) = -4e-10;
+  const auto before = Kokkos::create_mirror(U);
+  Kokkos::deep_copy(before, h);
+  Kokkos::deep_copy(U, h);
+  double clipped = 0;
+  Kokkos::parallel_reduce("test::clip", Kokkos::MDRangePolicy<Kokkos::Rank<4>>({0, 0, 0, 0}, {1, 1, 1, 1}),
+                          grainshock::ClipNegativeBinMass{U, v, g}, clipped);
+  Kokkos::deep_copy(h, U);
+  EXPECT_DOUBLE_EQ(clipped, 2e-12 * 0.1 * 0.2);
+  EXPECT_EQ(h(0, v.bin_density(1), 0, 0, 0), 0.0);
+  for (int d = 0; d < 2; ++d) {
+    EXPECT_EQ(h(0, v.bin_momentum(1, d), 0, 0, 0), 0.0);
+    const double total_before = before(0, v.gas_momentum(d), 0, 0, 0) + before(0, v.bin_momentum(1, d), 0, 0, 0);
+    EXPECT_DOUBLE_EQ(h(0, v.gas_momentum(d), 0, 0, 0), total_before);
+  }
+  const double e_before = before(0, v.gas_energy(), 0, 0, 0) + before(0, v.bin_pte(1), 0, 0, 0) +
+                          before(0, v.bin_internal(1), 0, 0, 0);
+  EXPECT_DOUBLE_EQ(h(0, v.gas_energy(), 0, 0, 0), e_before);
+  // The bin with positive mass is untouched.
+  for (int c = v.bin_density(0); c < v.bin_density(1); ++c) EXPECT_EQ(h(0, c, 0, 0, 0), before(0, c, 0, 0, 0));
+}

@@ -4,9 +4,10 @@
 //
 // Layout: a temporal collection (one `Time` per output) of spatial
 // collections, one Uniform grid per block (AMR-ready), each a 3DCoRectMesh
-// with ORIGIN_DXDYDZ in z y x order; 1D and 2D runs are one cell thick in
-// the inactive directions, so the data lies along x, in the x-y plane, or in
-// x-y-z. Per grid: a Grid-centred `level` attribute (the block's refinement
+// with ORIGIN_DXDYDZ in z y x order, so the data lies along x, in the x-y
+// plane, or in x-y-z. Inactive directions are thin: one cell (2D), or 1/40
+// of the domain length and at least a cell (1D, so the default camera shows
+// a ribbon rather than a sub-pixel line). Per grid: a Grid-centred `level` attribute (the block's refinement
 // level, /blocks/level[b]) and one Cell attribute per field, the block's
 // slice of /fields/<name> (block, k, j, i).
 //

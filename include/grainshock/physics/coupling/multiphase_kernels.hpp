@@ -333,9 +333,10 @@ struct LiftForce {
 
 // A bin whose alpha rho went negative in a stage (only seen at the sharp
 // edge of a cloud next to a vacuum of that bin, at the 1e-12 level of the
-// neighbouring values) is emptied: its mass, momentum and energies are set
-// to zero. The removed mass (negative, so adding it back) is summed so the
-// run reports it (history column solid.clipped_mass) instead of hiding it.
+// neighbouring values) is emptied: its mass is set to zero and its momentum
+// and energies handed to the gas, so total momentum and energy are kept. The
+// removed mass (negative, so adding it back) is summed so the run reports it
+// (history column solid.clipped_mass) instead of hiding it.
 struct ClipNegativeBinMass {
   FieldView U;
   VariableLayout vars;
@@ -347,7 +348,13 @@ struct ClipNegativeBinMass {
       if (arho >= 0.0) continue;
       clipped -= arho * grid.cell_volume();
       U(b, vars.bin_density(l), k, j, i) = 0.0;
-      for (int d = 0; d < vars.dim; ++d) U(b, vars.bin_momentum(l, d), k, j, i) = 0.0;
+      // The bin's momentum and energies go to the gas, so that only the mass
+      // (counted in `clipped`) is changed by the clip.
+      for (int d = 0; d < vars.dim; ++d) {
+        U(b, vars.gas_momentum(d), k, j, i) += U(b, vars.bin_momentum(l, d), k, j, i);
+        U(b, vars.bin_momentum(l, d), k, j, i) = 0.0;
+      }
+      U(b, vars.gas_energy(), k, j, i) += U(b, vars.bin_pte(l), k, j, i) + U(b, vars.bin_internal(l), k, j, i);
       U(b, vars.bin_pte(l), k, j, i) = 0.0;
       U(b, vars.bin_internal(l), k, j, i) = 0.0;
     }
