@@ -11,36 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/binary_runs.hpp"
+
 namespace fs = std::filesystem;
+using grainshock::testing::BinaryResult;
+using grainshock::testing::fresh_temp_dir;
+using grainshock::testing::read_text_file;
+using grainshock::testing::run_binary;
+using grainshock::testing::write_text_file;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(GRAINSHOCK_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("grainshock_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
-  std::ofstream(dir / name) << text;
-  return dir / name;
-}
 
 const char* kSmall =
     "problem: {name: small, t_end: 0.1}\n"
@@ -50,17 +30,11 @@ const char* kSmall =
     "  regions: [{shape: halfspace, axis: x, position: 0.5, state: {rho: 1.0, p: 1.0}}]\n"
     "output: {dt: 0.05}\n";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
 TEST(CommandLine, BadDecksExitNonZeroWithClearErrors) {
-  const auto dir = temp_dir("bad");
+  const auto dir = fresh_temp_dir("bad");
   struct Case {
     std::string deck;
     std::string expect;
@@ -75,17 +49,17 @@ TEST(CommandLine, BadDecksExitNonZeroWithClearErrors) {
       {"problem: {t_end: [\n", "not valid YAML"},
   };
   for (size_t c = 0; c < cases.size(); ++c) {
-    const auto path = write_file(dir, "bad" + std::to_string(c) + ".yaml", cases[c].deck);
-    const Result r = run(path.string() + " --check");
+    const auto path = write_text_file(dir, "bad" + std::to_string(c) + ".yaml", cases[c].deck);
+    const BinaryResult r = run_binary(path.string() + " --check");
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find(path.string()), std::string::npos) << "error names the file: " << r.output;
     EXPECT_NE(r.output.find(cases[c].expect), std::string::npos) << r.output;
   }
-  const Result missing = run((dir / "nope.yaml").string());
+  const BinaryResult missing = run_binary((dir / "nope.yaml").string());
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.output.find("cannot open the deck file"), std::string::npos) << missing.output;
-  const auto good_path = write_file(dir, "good.yaml", good);
-  const Result ov = run(good_path.string() + " gas.gama=1.3");
+  const auto good_path = write_text_file(dir, "good.yaml", good);
+  const BinaryResult ov = run_binary(good_path.string() + " gas.gama=1.3");
   EXPECT_EQ(ov.code, 2);
   EXPECT_NE(ov.output.find("command line override 'gas.gama=1.3'"), std::string::npos) << ov.output;
   EXPECT_NE(ov.output.find("did you mean 'gas.gamma'"), std::string::npos) << ov.output;
@@ -94,9 +68,9 @@ TEST(CommandLine, BadDecksExitNonZeroWithClearErrors) {
 }
 
 TEST(CommandLine, CheckPrintsResolvedDeck) {
-  const auto dir = temp_dir("check");
-  const auto path = write_file(dir, "good.yaml", kSmall);
-  const Result r = run(path.string() + " --check numerics.cfl=0.4");
+  const auto dir = fresh_temp_dir("check");
+  const auto path = write_text_file(dir, "good.yaml", kSmall);
+  const BinaryResult r = run_binary(path.string() + " --check numerics.cfl=0.4");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("cfl: 0.4"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("limiter: minmod"), std::string::npos) << r.output;
@@ -105,10 +79,10 @@ TEST(CommandLine, CheckPrintsResolvedDeck) {
 }
 
 TEST(CommandLine, RunWritesReadableHdf5XdmfAndCsv) {
-  const auto dir = temp_dir("run");
-  const auto path = write_file(dir, "small.yaml", kSmall);
+  const auto dir = fresh_temp_dir("run");
+  const auto path = write_text_file(dir, "small.yaml", kSmall);
   const auto out = dir / "out";
-  const Result r = run(path.string() + " output.dir=" + out.string() + " numerics.cfl=0.5");
+  const BinaryResult r = run_binary(path.string() + " output.dir=" + out.string() + " numerics.cfl=0.5");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("output in " + out.string()), std::string::npos) << r.output;
   for (const char* f : {"small.00000.h5", "small.00001.h5", "small.00002.h5", "small.xdmf", "history.csv",
@@ -161,7 +135,7 @@ TEST(CommandLine, RunWritesReadableHdf5XdmfAndCsv) {
   H5Fclose(file);
 
   // XDMF names every block of every output and every field, and points at files that exist.
-  const std::string xdmf = read_text(out / "small.xdmf");
+  const std::string xdmf = read_text_file(out / "small.xdmf");
   size_t grids = 0;
   for (size_t at = xdmf.find("<Grid Name=\"block"); at != std::string::npos; at = xdmf.find("<Grid Name=\"block", at + 1))
     ++grids;
@@ -170,7 +144,7 @@ TEST(CommandLine, RunWritesReadableHdf5XdmfAndCsv) {
   EXPECT_NE(xdmf.find("<Time Value=\"0.10000000000000001\"/>"), std::string::npos) << xdmf.substr(0, 600);
 
   // CSV: header and a row per sampled step, mass conserved with outflow walls and no flow out yet.
-  const std::string csv = read_text(out / "history.csv");
+  const std::string csv = read_text_file(out / "history.csv");
   EXPECT_EQ(csv.rfind("step,time,dt,mass,momentum_x,momentum_y,energy\n", 0), 0u) << csv.substr(0, 100);
   fs::remove_all(dir);
 }

@@ -13,43 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/binary_runs.hpp"
+
 namespace fs = std::filesystem;
+using grainshock::testing::BinaryResult;
+using grainshock::testing::fresh_temp_dir;
+using grainshock::testing::read_text_file;
+using grainshock::testing::run_binary;
+using grainshock::testing::write_text_file;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(GRAINSHOCK_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("grainshock_hard_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
-  std::ofstream(dir / name) << text;
-  return dir / name;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -63,30 +36,30 @@ const std::string kSod = std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/sod.yaml"
 }  // namespace
 
 TEST(Hardening, AFinalStepThatGoesNonPhysicalIsNeverWritten) {
-  const auto dir = temp_dir("final");
+  const auto dir = fresh_temp_dir("final");
   // p = 1e299 is admissible, but its energy flux overflows in the first step.
-  const auto deck = write_file(dir, "overflow.yaml",
+  const auto deck = write_text_file(dir, "overflow.yaml",
                                "problem: {name: overflow, t_end: 0.1, max_steps: 1}\n"
                                "mesh: {dim: 1, cells: [100], lower: [0], upper: [1]}\n"
                                "initial:\n"
                                "  state: {rho: 1, p: 1}\n"
                                "  regions: [{shape: halfspace, axis: x, position: 0.5, state: {rho: 1, p: 1e299}}]\n");
   const auto out = dir / "out";
-  const Result r = run(deck.string() + " output.dir=" + out.string());
+  const BinaryResult r = run_binary(deck.string() + " output.dir=" + out.string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("grainshock: error: non-physical state at step 1"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out / "overflow.00000.h5"));
   EXPECT_FALSE(fs::exists(out / "overflow.00001.h5")) << "the non-physical final state was written";
-  const std::string csv = read_text(out / "history.csv");
+  const std::string csv = read_text_file(out / "history.csv");
   EXPECT_EQ(csv.find("nan"), std::string::npos) << csv;
   fs::remove_all(dir);
 }
 
 TEST(Hardening, AStalledRunStopsWithAMessageAndAValidLastSnapshot) {
-  const auto dir = temp_dir("stall");
+  const auto dir = fresh_temp_dir("stall");
   const auto out = dir / "out";
   // 1e12 s at dt ~ 1e-3 s: 1e15 steps to go; stopped after the detector's patience.
-  const Result r = run(kSod + " mesh.cells=[40] mesh.block_cells=[20] problem.t_end=1e12 output.dt=0 output.dir=" +
+  const BinaryResult r = run_binary(kSod + " mesh.cells=[40] mesh.block_cells=[20] problem.t_end=1e12 output.dt=0 output.dir=" +
                        out.string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("the run has stalled"), std::string::npos) << r.output;
@@ -98,7 +71,7 @@ TEST(Hardening, ThreadCountsKokkosCannotHoldAreInputErrors) {
   for (const auto& [args, env] : {std::pair<std::string, std::string>{"--kokkos-threads=600", ""},
                                   {"--kokkos-threads=abc", ""},
                                   {"", "OMP_NUM_THREADS=1000"}}) {
-    const Result r = run(kSod + " --check " + args, env);
+    const BinaryResult r = run_binary(kSod + " --check " + args, env);
     EXPECT_EQ(r.code, 2) << args << env << ": " << r.output;
     EXPECT_NE(r.output.find("Kokkos' thread limit"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
@@ -110,18 +83,18 @@ TEST(Hardening, ADeckThatDoesNotFitInMemoryIsRefusedWithTheFigure) {
   const std::string big = kSod + " mesh.dim=2 mesh.cells=[100000,100000] mesh.block_cells=[1000,1000] "
                                  "mesh.lower=[0,0] mesh.upper=[1,1]";
   for (const char* mode : {"--check", ""}) {
-    const Result r = run(big + " " + mode);
+    const BinaryResult r = run_binary(big + " " + mode);
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("mesh: the run needs about "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(" TB of memory"), std::string::npos) << r.output;
   }
-  const Result forced = run(big + " --check --ignore-memory-limit");
+  const BinaryResult forced = run_binary(big + " --check --ignore-memory-limit");
   EXPECT_EQ(forced.code, 0) << forced.output.substr(0, 400);
   EXPECT_NE(forced.output.find("# memory: needs about"), std::string::npos);
 }
 
 TEST(Hardening, ADeckOver64kBIsStoredAsADataset) {
-  const auto dir = temp_dir("bigdeck");
+  const auto dir = fresh_temp_dir("bigdeck");
   std::string deck =
       "problem: {name: bigdeck, t_end: 0.01, max_steps: 1}\n"
       "mesh: {dim: 1, cells: [16], lower: [0], upper: [1]}\n"
@@ -130,8 +103,8 @@ TEST(Hardening, ADeckOver64kBIsStoredAsADataset) {
       "  regions:\n";
   for (int r = 0; r < 700; ++r)
     deck += "    - {shape: halfspace, axis: x, side: below, position: 0.5, state: {rho: 1.5, p: 1.5}}\n";
-  const auto path = write_file(dir, "big.yaml", deck);
-  const Result r = run(path.string() + " output.dir=" + (dir / "out").string());
+  const auto path = write_text_file(dir, "big.yaml", deck);
+  const BinaryResult r = run_binary(path.string() + " output.dir=" + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.output.substr(0, 2000);
   hid_t file = H5Fopen((dir / "out" / "bigdeck.00001.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
@@ -150,12 +123,12 @@ TEST(Hardening, ADeckOver64kBIsStoredAsADataset) {
 }
 
 TEST(Hardening, LeftoverTemporariesOfAKilledRunAreCleanedUp) {
-  const auto dir = temp_dir("stale");
+  const auto dir = fresh_temp_dir("stale");
   const auto out = dir / "out";
   fs::create_directories(out);
-  write_file(out, "sod.00007.h5.tmp", "torn");
-  write_file(out, "sod.xdmf.tmp", "<Xdmf");
-  const Result r = run(kSod + " problem.max_steps=2 output.dir=" + out.string());
+  write_text_file(out, "sod.00007.h5.tmp", "torn");
+  write_text_file(out, "sod.xdmf.tmp", "<Xdmf");
+  const BinaryResult r = run_binary(kSod + " problem.max_steps=2 output.dir=" + out.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("removed 2 temporary file(s)"), std::string::npos) << r.output;
   for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();

@@ -13,39 +13,23 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/binary_runs.hpp"
+
 namespace fs = std::filesystem;
+using grainshock::testing::BinaryResult;
+using grainshock::testing::fresh_temp_dir;
+using grainshock::testing::read_text_file;
+using grainshock::testing::run_binary;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(GRAINSHOCK_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("grainshock_user_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 const std::string kSod = std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/sod.yaml";
 
 }  // namespace
 
 TEST(UserRuns, StartUpBannerSaysWhatRuns) {
-  const auto dir = temp_dir("banner");
-  const Result r = run(kSod + " problem.max_steps=2 output.dir=" + (dir / "out").string());
+  const auto dir = fresh_temp_dir("banner");
+  const BinaryResult r = run_binary(kSod + " problem.max_steps=2 output.dir=" + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* line : {"grainshock 0.", "  deck     ", "problem.max_steps=2", "  backend  Kokkos ",
                            " thread(s)", "  mesh     1D, 400 cells in 8 blocks of 50", "  physics  gas only",
@@ -57,12 +41,12 @@ TEST(UserRuns, StartUpBannerSaysWhatRuns) {
 }
 
 TEST(UserRuns, ARerunIntoAnEarlierRunsDirectoryIsRefusedUnlessOverwritten) {
-  const auto dir = temp_dir("rerun");
+  const auto dir = fresh_temp_dir("rerun");
   const auto out = dir / "out";
-  ASSERT_EQ(run(kSod + " output.dt=0.1 problem.t_end=0.2 output.dir=" + out.string()).code, 0);
+  ASSERT_EQ(run_binary(kSod + " output.dt=0.1 problem.t_end=0.2 output.dir=" + out.string()).code, 0);
   ASSERT_TRUE(fs::exists(out / "sod.00002.h5"));
   std::ofstream(out / "notes.txt") << "the user's own file";
-  const Result again = run(kSod + " problem.max_steps=2 output.dir=" + out.string());
+  const BinaryResult again = run_binary(kSod + " problem.max_steps=2 output.dir=" + out.string());
   EXPECT_EQ(again.code, 2) << again.output;
   EXPECT_NE(again.output.find("output.dir: '" + out.string() + "' holds the output of an earlier run"),
             std::string::npos)
@@ -70,8 +54,8 @@ TEST(UserRuns, ARerunIntoAnEarlierRunsDirectoryIsRefusedUnlessOverwritten) {
   EXPECT_NE(again.output.find("--overwrite"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "sod.00002.h5")) << "a refused run must not touch the earlier files";
   // --check says the same, so a deck that checks clean also runs.
-  EXPECT_EQ(run(kSod + " --check output.dir=" + out.string()).code, 2);
-  const Result over = run(kSod + " problem.max_steps=2 --overwrite output.dir=" + out.string());
+  EXPECT_EQ(run_binary(kSod + " --check output.dir=" + out.string()).code, 2);
+  const BinaryResult over = run_binary(kSod + " problem.max_steps=2 --overwrite output.dir=" + out.string());
   EXPECT_EQ(over.code, 0) << over.output;
   EXPECT_FALSE(fs::exists(out / "sod.00002.h5")) << "--overwrite clears the earlier run's snapshots";
   EXPECT_TRUE(fs::exists(out / "sod.00001.h5"));
@@ -80,9 +64,9 @@ TEST(UserRuns, ARerunIntoAnEarlierRunsDirectoryIsRefusedUnlessOverwritten) {
 }
 
 TEST(UserRuns, ATemplatedOutputDirIsUniquePerRun) {
-  const auto dir = temp_dir("template");
+  const auto dir = fresh_temp_dir("template");
   const std::string pattern = (dir / "{name}-{mesh.cells[0]}").string();
-  const Result r = run(kSod + " problem.max_steps=1 'output.dir=" + pattern + "'");
+  const BinaryResult r = run_binary(kSod + " problem.max_steps=1 'output.dir=" + pattern + "'");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "sod-400" / "sod.00001.h5")) << r.output;
   fs::remove_all(dir);
@@ -101,25 +85,20 @@ herr_t collect_dataset(hid_t obj, const char* name, const H5O_info_t* info, void
   return 0;
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 }  // namespace
 
 TEST(UserRuns, OutputIsSelfDescribingAndTheReadmeListsEveryField) {
-  const auto dir = temp_dir("described");
+  const auto dir = fresh_temp_dir("described");
   const auto out = dir / "out";
   const std::string deck = std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/shock_cloud_1d_case1.yaml";
-  ASSERT_EQ(run(deck + " problem.max_steps=2 mesh.cells=[200] mesh.block_cells=[50] output.dir=" + out.string()).code,
+  ASSERT_EQ(run_binary(deck + " problem.max_steps=2 mesh.cells=[200] mesh.block_cells=[50] output.dir=" + out.string()).code,
             0);
   hid_t file = H5Fopen((out / "shock_cloud_1d_case1.00001.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
   std::vector<std::pair<std::string, bool>> datasets;
   H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets);
   H5Fclose(file);
-  const std::string readme = read_file(std::string(GRAINSHOCK_SOURCE_DIR) + "/README.md");
+  const std::string readme = read_text_file(std::string(GRAINSHOCK_SOURCE_DIR) + "/README.md");
   size_t fields = 0;
   for (const auto& [name, described] : datasets) {
     EXPECT_TRUE(described) << name << " lacks units or description";
@@ -136,9 +115,9 @@ TEST(UserRuns, OutputIsSelfDescribingAndTheReadmeListsEveryField) {
               datasets.end())
         << group;
   // history.columns.csv describes every history.csv column, and the README lists them.
-  std::string header = read_file(out / "history.csv");
+  std::string header = read_text_file(out / "history.csv");
   header = header.substr(0, header.find('\n'));
-  const std::string columns = read_file(out / "history.columns.csv");
+  const std::string columns = read_text_file(out / "history.columns.csv");
   std::stringstream names(header);
   for (std::string c; std::getline(names, c, ',');) {
     EXPECT_NE(columns.find("\n" + c + ","), std::string::npos) << c;

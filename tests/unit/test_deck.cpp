@@ -9,29 +9,16 @@
 #include "grainshock/core/deck.hpp"
 #include "grainshock/core/deck_schema.hpp"
 #include "grainshock/core/error.hpp"
+#include "tests/support/deck_errors.hpp"
 
 namespace gs = grainshock;
 
 namespace {
 
-const char* kGood =
-    "problem: {t_end: 0.2}\n"
-    "mesh:\n"
-    "  dim: 1\n"
-    "  cells: [100]\n"
-    "  lower: [0.0]\n"
-    "  upper: [1.0]\n"
-    "initial:\n"
-    "  state: {rho: 1.0, p: 1.0}\n";
+const char* const kGood = grainshock::testing::kMinimalDeck1d;
 
 std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  try {
-    gs::Deck deck = gs::Deck::from_string(yaml, "deck.yaml", overrides);
-    gs::make_run_config(deck);
-  } catch (const gs::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return grainshock::testing::deck_error(yaml, overrides);
 }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {

@@ -9,20 +9,13 @@
 #include "grainshock/core/config.hpp"
 #include "grainshock/core/deck.hpp"
 #include "grainshock/core/error.hpp"
+#include "tests/support/deck_errors.hpp"
 
 namespace gs = grainshock;
 
 namespace {
 
-const char* kGood =
-    "problem: {t_end: 0.2}\n"
-    "mesh:\n"
-    "  dim: 1\n"
-    "  cells: [100]\n"
-    "  lower: [0.0]\n"
-    "  upper: [1.0]\n"
-    "initial:\n"
-    "  state: {rho: 1.0, p: 1.0}\n";
+const char* const kGood = grainshock::testing::kMinimalDeck1d;
 
 const char* kGood2d =
     "problem: {t_end: 0.2}\n"
@@ -31,13 +24,7 @@ const char* kGood2d =
     "  state: {rho: 1.0, p: 1.0}\n";
 
 std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  try {
-    gs::Deck deck = gs::Deck::from_string(yaml, "deck.yaml", overrides);
-    gs::make_run_config(deck);
-  } catch (const gs::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return grainshock::testing::deck_error(yaml, overrides);
 }
 
 #define EXPECT_ERROR(yaml_or_error, text)                                         \
