@@ -31,21 +31,22 @@ done
 if [ ${#missing[@]} -gt 0 ]; then
   mkdir -p "$(dirname "$logfile")"
   log "installing: ${missing[*]} (log: $logfile)"
+  last_error() { grep -E '^(E|Err):' "$logfile" | tail -n 1; }
   if ! sudo_if_needed apt-get update -qq > "$logfile" 2>&1; then
-    tail -n 20 "$logfile" >&2
-    die "apt-get update failed (no network or apt sources?): cannot install ${missing[*]}"
+    die "apt-get update failed, cannot install ${missing[*]}: $(last_error) (log: $logfile)"
   fi
   if ! sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       "${missing[@]}" >> "$logfile" 2>&1; then
-    tail -n 20 "$logfile" >&2
-    die "apt-get install ${missing[*]} failed (see $logfile)"
+    die "apt-get install ${missing[*]} failed: $(last_error) (log: $logfile)"
   fi
 else
   log "paraview, python3-paraview, xvfb present"
 fi
 
 command -v pvpython > /dev/null 2>&1 || die "pvpython not on PATH after installing ${pkgs[*]}"
-version=$(pvpython --force-offscreen-rendering -c 'from paraview.simple import GetParaViewVersion; print(GetParaViewVersion())' 2> /dev/null \
-  || xvfb-run -a pvpython -c 'from paraview.simple import GetParaViewVersion; print(GetParaViewVersion())' 2> /dev/null) \
-  || die "pvpython is installed but does not start (tried --force-offscreen-rendering and xvfb-run)"
-log "pvpython works: ParaView $(printf '%s' "$version" | tail -n 1)"
+command -v xvfb-run > /dev/null 2>&1 || die "xvfb-run not on PATH after installing ${pkgs[*]}"
+probe='from paraview.simple import GetParaViewVersion as v; print("ParaView %d.%d" % (v().major, v().minor))'
+version=$(pvpython --force-offscreen-rendering -c "$probe" 2> /dev/null | tail -n 1)
+[ -n "$version" ] || version=$(xvfb-run -a pvpython -c "$probe" 2> /dev/null | tail -n 1)
+[ -n "$version" ] || die "pvpython is installed but does not start (tried --force-offscreen-rendering and under xvfb-run)"
+log "pvpython works: $version (render offscreen with: xvfb-run -a pvpython --force-offscreen-rendering)"

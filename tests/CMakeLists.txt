@@ -59,3 +59,10 @@ add_test(NAME tools.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_sw
 set_tests_properties(tools.sweep PROPERTIES LABELS system TIMEOUT 300)
 add_test(NAME tools.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_slurm.sh $<TARGET_FILE:grainshock>)
 set_tests_properties(tools.sweep_slurm PROPERTIES LABELS slurm TIMEOUT 900 SKIP_REGULAR_EXPRESSION "SKIP")
+
+# ParaView tier: the XDMF output opened in ParaView 5.11's three XDMF readers
+# by the real pvpython (offscreen under Xvfb); installs ParaView for itself
+# (scripts/setup_paraview.sh) and is skipped, with the reason, where it cannot.
+add_test(NAME paraview.readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_paraview.sh
+         $<TARGET_FILE:grainshock> --install)
+set_tests_properties(paraview.readers PROPERTIES LABELS paraview TIMEOUT 1200 SKIP_REGULAR_EXPRESSION "paraview: SKIP")

@@ -57,14 +57,23 @@ void hyperslab_xml(std::ostringstream& x, const std::string& indent, const std::
     << indent << "</DataItem>\n";
 }
 
-// One block as a 3D grid: 1D and 2D runs are one cell thick in the inactive
-// directions, so mesh x, y, z land on ParaView's X, Y, Z.
+// Thickness of the inactive directions of a 1D or 2D run. 2D: one cell
+// (the default camera looks along z). 1D: a ribbon 1/40 of the domain long,
+// at least one cell, which the default camera shows however many cells the
+// run has (a one-cell-thick strip of 300+ cells is under a pixel high).
+double inactive_thickness(const BlockGrid& g) {
+  double cell = g.dx[0];
+  for (int d = 1; d < g.dim; ++d) cell = std::min(cell, g.dx[d]);
+  return g.dim == 1 ? std::max(cell, (g.upper[0] - g.lower[0]) / 40.0) : cell;
+}
+
+// One block as a 3D grid, thin in the inactive directions, so mesh x, y, z
+// land on ParaView's X, Y, Z.
 std::string block_grid_xml(const std::string& h5, const Snapshot& s, int b) {
   const BlockGrid& g = s.grid;
   int bc[3];
   g.block_coords(b, bc);
-  double thin = g.dx[0];
-  for (int d = 1; d < g.dim; ++d) thin = std::min(thin, g.dx[d]);
+  const double thin = inactive_thickness(g);
   double origin[3], dx[3];
   for (int d = 0; d < 3; ++d) {
     origin[d] = d < g.dim ? g.lower[d] + bc[d] * g.cells[d] * g.dx[d] : g.lower[d];

@@ -114,6 +114,7 @@ def xdmf_problems(path, datasets):
         if item.get("Format") != "HDF":
             continue
         file_name, _, dataset = (item.text or "").strip().partition(":")
+        dataset = dataset.split("|", 1)[0]  # Xdmf3's inline hyperslab selection
         if file_name not in datasets:
             missing_files.add(file_name)
         elif dataset not in datasets[file_name]:

@@ -138,8 +138,13 @@ def main(path):
             for d in range(dim):
                 if not np.isclose(origin[d], lower[d], rtol=1e-12, atol=1e-14) or not np.isclose(dx[d], size[d]):
                     fail(f"{name}: axis {d} origin/spacing {origin[d]}/{dx[d]}, HDF5 says {lower[d]}/{size[d]}")
-            if dim < 3 and max(dx[dim:]) > min(dx[:dim]) * (1 + 1e-12):
-                fail(f"{name}: inactive axes {dx[dim:]} thicker than a cell {dx[:dim]}")
+            # thin inactive axes: one cell in 2D, 1/40 of the length (at least a cell) in 1D
+            if dim == 2 and max(dx[2:]) > min(dx[:2]) * (1 + 1e-12):
+                fail(f"{name}: z thickness {dx[2]} is more than a cell {dx[:2]}")
+            if dim == 1:
+                length = h5["blocks/upper"][:, 0].max() - h5["blocks/lower"][:, 0].min()
+                if not np.allclose(dx[1:], max(dx[0], length / 40), rtol=1e-12):
+                    fail(f"{name}: y/z thickness {dx[1:]}, expected max(dx, length/40) = {max(dx[0], length / 40)}")
     if grids == 0:
         fail("no block grids")
     if any(b <= a for a, b in zip(times, times[1:])):

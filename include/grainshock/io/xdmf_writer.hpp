@@ -7,9 +7,9 @@
 // with ORIGIN_DXDYDZ in z y x order, so the data lies along x, in the x-y
 // plane, or in x-y-z. Inactive directions are thin: one cell (2D), or 1/40
 // of the domain length and at least a cell (1D, so the default camera shows
-// a ribbon rather than a sub-pixel line). Per grid: a Grid-centred `level` attribute (the block's refinement
-// level, /blocks/level[b]) and one Cell attribute per field, the block's
-// slice of /fields/<name> (block, k, j, i).
+// a ribbon rather than a sub-pixel line). Per grid: a Grid-centred `level`
+// attribute (the block's refinement level, /blocks/level[b]) and one Cell
+// attribute per field, the block's slice of /fields/<name> (block, k, j, i).
 //
 // Each slice is a `Type="HyperSlab"` DataItem whose children are the
 // selection and the whole dataset (what the legacy XDMFReader reads) and
