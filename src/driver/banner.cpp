@@ -27,7 +27,7 @@ std::string startup_banner(const RunConfig& cfg, const Deck& deck) {
     << "  deck     " << deck.file();
   for (const auto& o : deck.overrides()) b << " " << o;
   b << "\n  backend  Kokkos " << Kokkos::DefaultExecutionSpace::name() << ", "
-    << Kokkos::DefaultExecutionSpace::concurrency() << " thread(s) (set with --kokkos-threads=N or OMP_NUM_THREADS)\n"
+    << Kokkos::DefaultExecutionSpace().concurrency() << " thread(s) (set with --kokkos-threads=N or OMP_NUM_THREADS)\n"
     << "  mesh     " << g.dim << "D, " << times(total, g.dim) << " cells in " << times(g.blocks, g.dim)
     << " blocks of " << times(g.cells, g.dim) << "\n"
     << "  physics  ";
