@@ -610,3 +610,31 @@ TEST(GranularDevice, ClosuresRunInsideKernel) {
   EXPECT_GT(host, 0.0);
   expect_rel(dev, host, 1e-12);
 }
+
+// One pair restitution e_lm = (e_l + e_m)/2 in every pair term: bins of
+// e = 0.9 and 0.5 collide as a pair of e = 0.7 in the collisional pressure of
+// either bin (each bin's own e used to enter all its pairs), and the mixture
+// mean of the compaction speed is that rule averaged over pairs.
+TEST(PairRestitution, EveryPairTermUsesTheSameRule) {
+  const double a[2] = {0.2, 0.15}, r[2] = {2500, 1300}, d[2] = {80e-6, 10e-6}, t[2] = {1.5, 0.7};
+  const double mixed[2] = {0.9, 0.5}, mean[2] = {0.7, 0.7};
+  for (int l = 0; l < 2; ++l) {
+    // The self pair keeps its own e; the cross pair is the mean: compare the
+    // cross terms by removing the self terms.
+    const double g0_self = gg::lebowitz_g0(1 - a[0] - a[1], a[0] / d[0] + a[1] / d[1], d[l], d[l]);
+    const double self_mixed = gg::collisional_pressure_pair(a[l], r[l], d[l], t[l], a[l], r[l], d[l], t[l], g0_self,
+                                                            mixed[l]);
+    const double self_mean = gg::collisional_pressure_pair(a[l], r[l], d[l], t[l], a[l], r[l], d[l], t[l], g0_self,
+                                                           mean[l]);
+    const double cross_mixed = gg::solids_pressure_poly(l, a, r, d, t, 2, mixed) - self_mixed;
+    const double cross_mean = gg::solids_pressure_poly(l, a, r, d, t, 2, mean) - self_mean;
+    expect_rel(cross_mixed, cross_mean, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(gg::pair_restitution(0.9, 0.5), 0.7);
+  // sum_lm w_l w_m e_lm over all pairs = the alpha rho-weighted mean.
+  const double w0 = a[0] * r[0] / (a[0] * r[0] + a[1] * r[1]), w1 = 1 - w0;
+  const double pair_mean = w0 * w0 * 0.9 + 2 * w0 * w1 * 0.7 + w1 * w1 * 0.5;
+  EXPECT_NEAR(gg::mixture_restitution(a, r, mixed, 2, 0.0), pair_mean, 1e-15);
+  const double none[2] = {0, 0};
+  EXPECT_EQ(gg::mixture_restitution(none, r, mixed, 2, 0.42), 0.42);
+}

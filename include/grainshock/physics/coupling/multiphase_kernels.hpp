@@ -79,8 +79,8 @@ struct MixtureToPrimitive {
 
 // Per cell, from W: mixture packing limit (Yu-Standish), mixture compaction
 // speed (3.29), and each bin's solids pressure (3.13) and friction (3.22).
-// A restitution coefficient per bin enters its own pressure; the mixture
-// compaction speed uses the alpha rho-weighted mean restitution.
+// Pair terms use the pair restitution e_lm (granular/pair_restitution.hpp);
+// the mixture compaction speed its alpha rho-weighted mean.
 struct GranularClosures {
   FieldView W, C;
   VariableLayout vars;
@@ -88,25 +88,23 @@ struct GranularClosures {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     const int n = vars.nbins;
-    double alpha[granular::kMaxBins], rho[granular::kMaxBins], d[granular::kMaxBins], theta[granular::kMaxBins];
-    double alpha_t = 0, arho = 0, arho_e = 0;
+    double alpha[granular::kMaxBins], rho[granular::kMaxBins], d[granular::kMaxBins], theta[granular::kMaxBins],
+        e[granular::kMaxBins];
+    double alpha_t = 0;
     for (int l = 0; l < n; ++l) {
       alpha[l] = W(b, vars.prim_alpha(l), k, j, i);
       rho[l] = model.bins.mat[l].density;
       d[l] = model.bins.mat[l].diameter;
       theta[l] = W(b, vars.prim_theta(l), k, j, i);
-      const double a = alpha[l] > 0.0 ? alpha[l] : 0.0;
-      alpha_t += a;
-      arho += a * rho[l];
-      arho_e += a * rho[l] * model.bins.mat[l].restitution;
+      e[l] = model.bins.mat[l].restitution;
+      alpha_t += alpha[l] > 0.0 ? alpha[l] : 0.0;
     }
     const double alpha_max = granular::yu_standish_max_packing(alpha, d, model.alpha_max_single, n);
-    const double e_mix = arho > 0.0 ? arho_e / arho : model.bins.mat[0].restitution;
+    const double e_mix = granular::mixture_restitution(alpha, rho, e, n, e[0]);
     C(b, vars.closure_alpha_max(), k, j, i) = alpha_max;
     double c_s = granular::mixture_compaction_speed(alpha, rho, theta, n, e_mix, alpha_max, model.friction);
     for (int l = 0; l < n; ++l) {
-      const double p_s = granular::solids_pressure_poly(l, alpha, rho, d, theta, n, model.bins.mat[l].restitution,
-                                                        model.rdf);
+      const double p_s = granular::solids_pressure_poly(l, alpha, rho, d, theta, n, e, model.rdf);
       C(b, vars.closure_solids_pressure(l), k, j, i) = p_s;
       C(b, vars.closure_friction_pressure(l), k, j, i) =
           granular::friction_pressure(alpha[l], alpha_t, alpha_max, model.friction);

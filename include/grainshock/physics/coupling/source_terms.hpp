@@ -1,6 +1,6 @@
 #pragma once
 // Strang-split source integrators of the gas + polydisperse granular model
-// (dissertation 4.3, eq. 4.24-4.50, as corrected in PHYSICS.md):
+// (dissertation 4.3, eq. 4.24-4.50, with the corrections listed in docs/model.md):
 //   S^{2 dt} = S_qD^dt( S_Theta^dt( S_qD^dt( S_Theta^dt(U) ) ) )   (4.29)
 // integrate_drag_heat is S_qD (drag, bin-bin drag, convective heat, gravity),
 // integrate_pte is S_Theta (viscous damping, slip production and collisional
@@ -46,6 +46,7 @@
 #include "grainshock/physics/granular/bin_arrays.hpp"
 #include "grainshock/physics/granular/drag.hpp"
 #include "grainshock/physics/granular/heat_transfer.hpp"
+#include "grainshock/physics/granular/pair_restitution.hpp"
 #include "grainshock/physics/granular/pte_terms.hpp"
 #include "grainshock/physics/granular/radial_distribution.hpp"
 
@@ -189,8 +190,8 @@ KOKKOS_INLINE_FUNCTION double gas_bin_drag_coefficient(
       f.alpha_g, f.alpha[l], f.rho_g, tr.viscosity, mat[l].diameter,
       slip_speed(f.v_g, f.v[l], f.dim));
 }
-// Syamlal K_lm (5.3, with the factor 3 of PHYSICS.md); C_fr = 0, no Gera term.
-// Choice: e_lm = (e_l + e_m)/2 (the text gives no mixing rule).
+// Syamlal K_lm (5.3, with the leading factor 3 that 3.46 lacks); C_fr = 0, no
+// Gera term; e_lm from granular/pair_restitution.hpp.
 KOKKOS_INLINE_FUNCTION double bin_bin_drag_coefficient(
     const FrozenState& f, const BinMaterial* mat, const SourceSwitches& sw,
     int l, int m) {
@@ -198,7 +199,7 @@ KOKKOS_INLINE_FUNCTION double bin_bin_drag_coefficient(
       sw.rdf, f.alpha_g, f.sum_a_over_d, mat[l].diameter, mat[m].diameter);
   return granular::syamlal_drag_coefficient(
       f.alpha[l], mat[l].density, mat[l].diameter, f.alpha[m], mat[m].density,
-      mat[m].diameter, g0, 0.5 * (mat[l].restitution + mat[m].restitution),
+      mat[m].diameter, g0, granular::pair_restitution(mat[l].restitution, mat[m].restitution),
       slip_speed(f.v[l], f.v[m], f.dim));
 }
 // Gunn h_m (3.50-3.53), Re of 3.53 with the gas material density,

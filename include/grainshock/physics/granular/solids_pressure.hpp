@@ -5,6 +5,7 @@
 #include <Kokkos_Core.hpp>
 
 #include "grainshock/physics/granular/bin_arrays.hpp"
+#include "grainshock/physics/granular/pair_restitution.hpp"
 #include "grainshock/physics/granular/radial_distribution.hpp"
 
 namespace grainshock {
@@ -75,11 +76,11 @@ KOKKOS_INLINE_FUNCTION double collisional_pressure_pair(
 
 // Polydisperse solids pressure of bin l, eq. 3.13:
 //   P_s,l = a_l rho_l Theta_l + sum_m P_c,lm,
-// with g0_lm from the selected RDF (Lebowitz 3.15 by default). One
-// restitution coefficient e for all pairs, as in the text.
+// with g0_lm from the selected RDF (Lebowitz 3.15 by default) and the pair
+// restitution e_lm of pair_restitution.hpp from the bins' own e.
 KOKKOS_INLINE_FUNCTION double solids_pressure_poly(
     int l, const double* alpha, const double* rho, const double* d,
-    const double* theta, int nbins, double e,
+    const double* theta, int nbins, const double* e,
     RdfModel rdf = RdfModel::Lebowitz) {
   const double ag = rdf_gas_fraction(total_solids_fraction(alpha, nbins));
   const double S = sum_alpha_over_d(alpha, d, nbins);
@@ -87,9 +88,19 @@ KOKKOS_INLINE_FUNCTION double solids_pressure_poly(
   for (int m = 0; m < nbins; ++m) {
     const double g0 = radial_distribution(rdf, ag, S, d[l], d[m]);
     p += collisional_pressure_pair(alpha[l], rho[l], d[l], theta[l], alpha[m],
-                                   rho[m], d[m], theta[m], g0, e);
+                                   rho[m], d[m], theta[m], g0, pair_restitution(e[l], e[m]));
   }
   return p;
+}
+
+// The same with one e for every pair (the dissertation's case).
+KOKKOS_INLINE_FUNCTION double solids_pressure_poly(
+    int l, const double* alpha, const double* rho, const double* d,
+    const double* theta, int nbins, double e,
+    RdfModel rdf = RdfModel::Lebowitz) {
+  double each[kMaxBins];
+  for (int m = 0; m < nbins; ++m) each[m] = e;
+  return solids_pressure_poly(l, alpha, rho, d, theta, nbins, each, rdf);
 }
 
 // Sum over bins of eq. 3.13 (the mixture's kinetic-collisional pressure).
