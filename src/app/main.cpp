@@ -45,7 +45,8 @@ int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg) {
 
 // Kokkos is started only here, and every way a run can fail becomes a
 // message and an exit code: nothing escapes to a crash or an abort.
-int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const grainshock::RunConfig& cfg) {
+int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const grainshock::RunConfig& cfg,
+                         bool ignore_memory) {
   // Kokkos warns without a binding policy; spread threads unless the user chose.
   setenv("OMP_PROC_BIND", "spread", 0);
   setenv("OMP_PLACES", "threads", 0);
@@ -53,6 +54,13 @@ int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const gr
     Kokkos::initialize(argc, argv);
   } catch (const std::exception& e) {
     return report("error", std::string("cannot start Kokkos: ") + e.what(), kExitRunError);
+  }
+  // On a GPU the fields live in device memory, known only once Kokkos runs.
+  const std::string device_shortfall = grainshock::device_memory_shortfall(
+      grainshock::estimate_memory(cfg), grainshock::available_device_memory());
+  if (!device_shortfall.empty() && !ignore_memory) {
+    Kokkos::finalize();
+    return report("error", deck.file() + ": mesh: " + device_shortfall, kExitInputError);
   }
   int rc = 0;
   try {
@@ -145,5 +153,5 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) writes fail with EFBIG, which the
   // writers report, instead of the process being killed mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
-  return start_kokkos_and_run(argc, argv, deck, cfg);
+  return start_kokkos_and_run(argc, argv, deck, cfg, ignore_memory);
 }

@@ -1,6 +1,9 @@
 #include "grainshock/driver/memory_estimate.hpp"
 
 #include <Kokkos_Core.hpp>
+#if defined(KOKKOS_ENABLE_CUDA)
+#include <cuda_runtime_api.h>
+#endif
 
 #include <cstdio>
 #include <fstream>
@@ -73,6 +76,25 @@ double available_host_memory(std::string* source) {
   }
   if (source) *source = from;
   return avail;
+}
+
+double available_device_memory() {
+  if (kFieldsOnHost) return -1;
+#if defined(KOKKOS_ENABLE_CUDA)
+  size_t free_bytes = 0, total_bytes = 0;
+  if (cudaMemGetInfo(&free_bytes, &total_bytes) == cudaSuccess) return static_cast<double>(free_bytes);
+#endif
+  return -1;
+}
+
+std::string device_memory_shortfall(const MemoryEstimate& need, double available) {
+  if (kFieldsOnHost || available < 0 || need.field_bytes <= available) return "";
+  std::ostringstream m;
+  m << "the run needs about " << human_bytes(need.field_bytes) << " of device memory ("
+    << static_cast<long long>(need.field_bytes_per_cell) << " bytes per cell for " << need.cells_with_ghosts
+    << " cells with ghosts) but " << human_bytes(available)
+    << " is free on the device; use fewer mesh.cells, or pass --ignore-memory-limit to try anyway";
+  return m.str();
 }
 
 std::string memory_shortfall(const MemoryEstimate& need, double available, const std::string& source) {

@@ -155,3 +155,17 @@ TEST(MemoryEstimate, AShortfallNamesTheFiguresAndTheOverride) {
   EXPECT_EQ(gs::memory_shortfall(need, 4e12, "x"), "");
   EXPECT_GT(gs::available_host_memory(), 0.0);
 }
+
+TEST(MemoryEstimate, DeviceCheckAppliesOnlyWhereFieldsLiveOnADevice) {
+  gs::MemoryEstimate need;
+  need.field_bytes = 1e15;
+  const bool fields_on_host =
+      std::is_same<Kokkos::DefaultExecutionSpace::memory_space, Kokkos::HostSpace>::value;
+  if (fields_on_host) {
+    EXPECT_EQ(gs::available_device_memory(), -1.0);
+    EXPECT_EQ(gs::device_memory_shortfall(need, 1e9), "");
+  } else {
+    EXPECT_GT(gs::available_device_memory(), 0.0);
+    EXPECT_NE(gs::device_memory_shortfall(need, 1e9).find("of device memory"), std::string::npos);
+  }
+}

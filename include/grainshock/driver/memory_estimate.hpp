@@ -26,6 +26,12 @@ double available_host_memory(std::string* source = nullptr);
 // "", or why the run does not fit (with the figures and what to change).
 std::string memory_shortfall(const MemoryEstimate& need, double available, const std::string& source);
 
+// Free memory of the device Kokkos runs on (needs Kokkos initialised); -1 on
+// CPU builds, where the fields are host memory, and where it cannot be asked.
+double available_device_memory();
+// "", or why the solver fields do not fit in the device's free memory.
+std::string device_memory_shortfall(const MemoryEstimate& need, double available);
+
 // One line for --check: "needs about 1.2 GB (...)".
 std::string describe_memory(const MemoryEstimate& need, double available);
 
