@@ -18,10 +18,7 @@ bin="${1:-$root/build/bin/grainshock}"
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/gs_sweep_test.XXXXXX")"
 trap 'rm -rf "$tmp"' EXIT
 
-npass=0
-nfail=0
-pass() { echo "PASS: $1"; npass=$((npass + 1)); }
-fail() { echo "FAIL: $1"; nfail=$((nfail + 1)); }
+. "$root/tests/support/tally.sh"
 finish() { echo; echo "sweep: $npass passed, $nfail failed"; [ "$nfail" -eq 0 ]; exit $?; }
 
 if [ ! -x "$bin" ]; then

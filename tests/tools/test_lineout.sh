@@ -9,10 +9,7 @@ tools="$root/tools"
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/gs_tools_test.XXXXXX")"
 trap 'rm -rf "$tmp"' EXIT
 
-nfail=0
-npass=0
-pass() { echo "PASS: $1"; npass=$((npass + 1)); }
-fail() { echo "FAIL: $1"; nfail=$((nfail + 1)); }
+. "$root/tests/support/tally.sh"
 
 # expect_error NAME EXPECTED_SUBSTRING CMD...: exit status 2, one-line stderr containing the substring
 expect_error() {

@@ -12,10 +12,7 @@ bin="${1:-$root/build/bin/grainshock}"
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/gs_plots_test.XXXXXX")"
 trap 'rm -rf "$tmp"' EXIT
 
-nfail=0
-npass=0
-pass() { echo "PASS: $1"; npass=$((npass + 1)); }
-fail() { echo "FAIL: $1"; nfail=$((nfail + 1)); }
+. "$root/tests/support/tally.sh"
 
 # expect_png NAME FILE: file exists, is non-empty and starts with the PNG signature
 expect_png() {
