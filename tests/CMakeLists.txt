@@ -65,4 +65,5 @@ set_tests_properties(tools.sweep_slurm PROPERTIES LABELS slurm TIMEOUT 900 SKIP_
 # (scripts/setup_paraview.sh) and is skipped, with the reason, where it cannot.
 add_test(NAME paraview.readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_paraview.sh
          $<TARGET_FILE:grainshock> --install)
-set_tests_properties(paraview.readers PROPERTIES LABELS paraview TIMEOUT 1200 SKIP_REGULAR_EXPRESSION "paraview: SKIP")
+set_tests_properties(paraview.readers PROPERTIES LABELS paraview TIMEOUT 1200 RUN_SERIAL TRUE
+                     SKIP_REGULAR_EXPRESSION "paraview: SKIP")

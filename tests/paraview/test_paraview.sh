@@ -92,8 +92,16 @@ run_deck() {
   fi
   local extra=()
   [ -n "$shot" ] && extra=(--screenshot "$shot" --color-by "$colour" --kind "$kind")
-  { (ulimit -c 0; timeout 300 "${launcher[@]}" "$check" check "$xdmf" "$tmp/$label.json" --png-dir "$tmp/png" \
-     "${extra[@]}") > "$tmp/$label.pv.log" 2>&1; } 2> /dev/null
+  # Xvfb under a loaded machine now and then refuses pvpython its window
+  # (an abort in vtkXOpenGLRenderWindow::CreateAWindow before any check ran):
+  # that start-up, and only that, is tried again.
+  local attempt
+  for attempt in 1 2 3; do
+    { (ulimit -c 0; timeout 300 "${launcher[@]}" "$check" check "$xdmf" "$tmp/$label.json" --png-dir "$tmp/png" \
+       "${extra[@]}") > "$tmp/$label.pv.log" 2>&1; } 2> /dev/null
+    grep -q '^RESULT ' "$tmp/$label.pv.log" || ! grep -q 'CreateAWindow' "$tmp/$label.pv.log" && break
+    echo "  (pvpython could not open its window under Xvfb; attempt $attempt of 3)"
+  done
   grep -E '^  (ok|FAIL|time|screenshot) ' "$tmp/$label.pv.log"
   local result
   result=$(grep -E '^RESULT passed=[0-9]+ failed=[0-9]+$' "$tmp/$label.pv.log" | tail -n 1)
