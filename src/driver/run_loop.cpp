@@ -76,7 +76,8 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
   RunMetadata meta{deck.resolved_yaml(), version()};
   XdmfIndex xdmf(base + ".xdmf");
   auto record = [&]() { return history_row(sim, oc.edge_alpha).values; };
-  const std::vector<std::string> columns = history_row(sim, oc.edge_alpha).names;
+  const HistoryRow initial = history_row(sim, oc.edge_alpha);  // its names are the columns
+  const std::vector<std::string>& columns = initial.names;
   HistoryCsv history((std::filesystem::path(oc.dir) / "history.csv").string(), columns);
   write_file_durably((std::filesystem::path(oc.dir) / "history.columns.csv").string(),
                      history_column_table(columns, cfg.grid.dim), "history column table");
@@ -105,7 +106,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
   const auto start = std::chrono::steady_clock::now();
   ProgressReporter progress(cfg.t_end, cfg.grid.interior_cells(), oc.log_every, stdout);
   write_output();
-  history.append(sim.step(), sim.time(), 0.0, record());
+  history.append(sim.step(), sim.time(), 0.0, initial.values);
   double next_output = oc.dt > 0 ? sim.time() + oc.dt : cfg.t_end;
   double last_output_time = sim.time();
   long last_history_step = sim.step();

@@ -44,9 +44,9 @@ import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
 try:
-    import h5py
-    import numpy as np
+    from run_checks import child_environment, first_line, read_snapshot, signal_name
 except ImportError:
     sys.exit("fault_injection: needs h5py and numpy (apt-get install python3-h5py), or run it through tools/gs_python")
 
@@ -79,23 +79,6 @@ SHOWN = 3
 
 
 # ---- checks on the files a run left ----
-
-def read_snapshot(path):
-    """(problem or None, set of dataset paths) of the HDF5 snapshot at PATH."""
-    names = set()
-    try:
-        with h5py.File(path, "r") as f:
-            f.visititems(lambda name, obj: names.add("/" + name) if isinstance(obj, h5py.Dataset) else None)
-            fields = f.get("fields")
-            if not isinstance(fields, h5py.Group):
-                return f"{path.name}: no /fields group", names
-            for name, data in fields.items():
-                if isinstance(data, h5py.Dataset) and not np.isfinite(data[()]).all():
-                    return f"{path.name}: non-finite /fields/{name}", names
-    except Exception as e:  # h5py raises many kinds on a damaged file; any of them is the finding
-        return f"{path.name}: cannot be read with h5py ({e})", names
-    return None, names
-
 
 def summarised(what, items):
     shown = ", ".join(items[:SHOWN]) + (f" and {len(items) - SHOWN} more" if len(items) > SHOWN else "")
@@ -192,14 +175,6 @@ def new_case(work, name, args):
     return Case(name, folder, args)
 
 
-def child_environment():
-    """One OpenMP thread unless the caller chose (OMP_NUM_THREADS=2 tests signals landing on a
-    worker thread): on a busy machine threads spinning at barriers stretch a run many times over."""
-    env = dict(os.environ)
-    env.setdefault("OMP_NUM_THREADS", "1")
-    return env
-
-
 CHILD_ENV = child_environment()
 
 
@@ -217,18 +192,6 @@ def wait(proc, timeout):
         proc.kill()
         proc.wait()
         return None
-
-
-def signal_name(number):
-    try:
-        return signal.Signals(number).name
-    except ValueError:
-        return f"signal {number}"
-
-
-def first_line(text):
-    lines = text.strip().splitlines()
-    return lines[0][:200] if lines else ""
 
 
 def exit_problems(case, rc, expected, timeout):

@@ -24,7 +24,6 @@ import argparse
 import concurrent.futures
 import copy
 import dataclasses
-import os
 import random
 import re
 import resource
@@ -40,9 +39,9 @@ from pathlib import Path
 
 import yaml
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
 try:
-    import h5py
-    import numpy as np
+    from run_checks import child_environment, first_line, read_snapshot, signal_name
 except ImportError:
     sys.exit("deck_fuzzer: needs h5py and numpy (apt-get install python3-h5py), or run it through tools/gs_python")
 
@@ -456,14 +455,6 @@ class Outcome:
     timeout: int
 
 
-def child_environment():
-    """One OpenMP thread per run unless the caller chose: --jobs runs already fill the cores,
-    and threads spinning at barriers on a shared core make each tiny run many times slower."""
-    env = dict(os.environ)
-    env.setdefault("OMP_NUM_THREADS", "1")
-    return env
-
-
 CHILD_ENV = child_environment()
 
 
@@ -475,13 +466,6 @@ def run_binary(cmd, cwd, timeout):
     except subprocess.TimeoutExpired as e:
         return Outcome(None, (e.stdout or b"").decode(errors="replace"), (e.stderr or b"").decode(errors="replace"),
                        timeout)
-
-
-def signal_name(number):
-    try:
-        return signal.Signals(number).name
-    except ValueError:
-        return f"signal {number}"
 
 
 def process_problems(outcome):
@@ -505,39 +489,19 @@ def process_problems(outcome):
     return problems
 
 
-def snapshot_problem(path):
-    """Why the HDF5 file at PATH is not a readable snapshot with finite fields, or None."""
-    try:
-        with h5py.File(path, "r") as f:
-            fields = f.get("fields")
-            if not isinstance(fields, h5py.Group):
-                return f"{path.name}: no /fields group"
-            for name, data in fields.items():
-                if isinstance(data, h5py.Dataset) and not np.isfinite(data[()]).all():
-                    return f"{path.name}: non-finite values in /fields/{name}"
-    except Exception as e:  # h5py raises many kinds on a damaged file; any of them is the finding
-        return f"{path.name}: cannot be read with h5py ({e})"
-    return None
-
-
 def output_problems(folder, expect_snapshot):
     """Left-over temporaries, broken snapshots or XDMF, and (after a successful run) missing snapshots."""
     problems = [f"left behind {p.relative_to(folder)}" for p in sorted(folder.rglob("*.tmp"))]
     snapshots = sorted(folder.rglob("*.h5"))
     if expect_snapshot and not snapshots:
         problems.append("exit 0 but no .h5 file written")
-    problems += [p for p in map(snapshot_problem, snapshots) if p]
+    problems += [p for p in (read_snapshot(s)[0] for s in snapshots) if p]
     for index in sorted(folder.rglob("*.xdmf")):
         try:
             ET.parse(index)
         except ET.ParseError as e:
             problems.append(f"{index.name}: not well-formed XML ({e})")
     return problems
-
-
-def first_line(text):
-    lines = text.strip().splitlines()
-    return lines[0][:200] if lines else ""
 
 
 def run_step(cmd, folder, timeout, is_base, is_run):

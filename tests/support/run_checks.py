@@ -1,0 +1,45 @@
+"""What the Python test harnesses (tests/fuzz, tests/faults) check in a run
+of the binary, in one place: a snapshot that must open with finite fields,
+and the few helpers both use to run and describe a child process."""
+import os
+import signal
+
+import h5py
+import numpy as np
+
+
+def read_snapshot(path):
+    """(problem or None, set of dataset paths) of the HDF5 snapshot at PATH (a pathlib.Path)."""
+    names = set()
+    try:
+        with h5py.File(path, "r") as f:
+            f.visititems(lambda name, obj: names.add("/" + name) if isinstance(obj, h5py.Dataset) else None)
+            fields = f.get("fields")
+            if not isinstance(fields, h5py.Group):
+                return f"{path.name}: no /fields group", names
+            for name, data in fields.items():
+                if isinstance(data, h5py.Dataset) and not np.isfinite(data[()]).all():
+                    return f"{path.name}: non-finite values in /fields/{name}", names
+    except Exception as e:  # h5py raises many kinds on a damaged file; any of them is the finding
+        return f"{path.name}: cannot be read with h5py ({e})", names
+    return None, names
+
+
+def child_environment():
+    """One OpenMP thread per run unless the caller chose: the harnesses run several at once, and
+    threads spinning at barriers on a shared core make each tiny run many times slower."""
+    env = dict(os.environ)
+    env.setdefault("OMP_NUM_THREADS", "1")
+    return env
+
+
+def signal_name(number):
+    try:
+        return signal.Signals(number).name
+    except ValueError:
+        return f"signal {number}"
+
+
+def first_line(text):
+    lines = text.strip().splitlines()
+    return lines[0][:200] if lines else ""
