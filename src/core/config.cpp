@@ -8,12 +8,16 @@
 
 #include "grainshock/core/error.hpp"
 #include "grainshock/io/output_dir.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/physics/granular/max_packing.hpp"
 #include "grainshock/problems/shock_jump.hpp"
 
 namespace grainshock {
 
 namespace {
+
+// TNT equivalence: the energy of 1 kg of TNT (the conventional 1 kcal/g).
+constexpr double kTntJoulesPerKg = 4.184e6;
 
 int axis_index(const std::string& a) { return a == "x" ? 0 : a == "y" ? 1 : 2; }
 
@@ -30,6 +34,14 @@ long long centres_in(double lo, double hi, double lower, double dx, long long n)
   const double a = std::max(first, 0.0), b = std::min(past, static_cast<double>(n));
   return b > a ? static_cast<long long>(b - a) : 0;
 }
+
+// Volume of the cells of the mesh whose centre the region contains, with the
+// mesh's geometry (mesh/geometry.hpp), and how many they are.
+struct PaintedCells {
+  long long count = 0;
+  double volume = 0;
+};
+PaintedCells painted_cells(const Region& r, const BlockGrid& g);
 
 // How many cell centres of the mesh a region contains.
 long long cells_painted(const Region& r, const BlockGrid& g) {
@@ -56,13 +68,59 @@ long long cells_painted(const Region& r, const BlockGrid& g) {
       }
       return r2 < r.radius * r.radius ? 1 : 0;  // a lower bound: only "none" is used
     }
+    case RegionShape::Cylinder: return painted_cells(r, g).count;
   }
   return 0;
 }
 
+// Index range [first, past) of the cell centres with lo <= x < hi along d.
+void centre_range(double lo, double hi, const BlockGrid& g, int d, long long& first, long long& past) {
+  const double n = static_cast<double>(g.total_cells(d));
+  first = static_cast<long long>(std::min(std::max(std::ceil((lo - g.lower[d]) / g.dx[d] - 0.5), 0.0), n));
+  past = static_cast<long long>(std::min(std::max(std::ceil((hi - g.lower[d]) / g.dx[d] - 0.5), 0.0), n));
+}
+
+PaintedCells painted_cells(const Region& r, const BlockGrid& g) {
+  // Bounding box of the region per dimension.
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = -1e300;
+    hi[d] = 1e300;
+    switch (r.shape) {
+      case RegionShape::HalfSpace:
+        if (d == r.axis) (r.below ? hi[d] : lo[d]) = r.position;
+        break;
+      case RegionShape::Box: lo[d] = r.lower[d], hi[d] = r.upper[d]; break;
+      case RegionShape::Sphere: lo[d] = r.center[d] - r.radius, hi[d] = r.center[d] + r.radius; break;
+      case RegionShape::Cylinder: {
+        const double h = d == r.axis ? r.half_length : r.radius;
+        lo[d] = r.center[d] - h, hi[d] = r.center[d] + h;
+        break;
+      }
+    }
+  }
+  long long first[3] = {0, 0, 0}, past[3] = {1, 1, 1};
+  for (int d = 0; d < g.dim; ++d) centre_range(lo[d], std::nextafter(hi[d], 1e308), g, d, first[d], past[d]);
+  auto face = [&](long long i) { return std::fabs(g.lower[0] + static_cast<double>(i) * g.dx[0]); };
+  double transverse = 1;
+  for (int d = 1; d < g.dim; ++d) transverse *= g.dx[d];
+  PaintedCells p;
+  for (long long k = first[2]; k < past[2]; ++k)
+    for (long long j = first[1]; j < past[1]; ++j)
+      for (long long i = first[0]; i < past[0]; ++i) {
+        const long long idx[3] = {i, j, k};
+        double x[3];
+        for (int d = 0; d < 3; ++d) x[d] = d < g.dim ? g.lower[d] + (static_cast<double>(idx[d]) + 0.5) * g.dx[d] : 0;
+        if (!r.contains(x, g.dim)) continue;
+        ++p.count;
+        p.volume += radial_shell_volume(g.geometry, face(i), face(i + 1)) * transverse;
+      }
+  return p;
+}
+
 BoundaryKind boundary_kind(const std::string& s) {
   if (s == "outflow") return BoundaryKind::Outflow;
-  if (s == "reflecting") return BoundaryKind::Reflecting;
+  if (s == "reflecting" || s == "axis") return BoundaryKind::Reflecting;  // the axis mirrors like a wall
   if (s == "inflow") return BoundaryKind::Inflow;
   return BoundaryKind::Periodic;
 }
@@ -165,9 +223,17 @@ void read_granular(const Deck& deck, RunConfig& cfg) {
   g.conductivity = deck.real("gas.conductivity");
 }
 
+GeometryKind geometry_kind(const std::string& s) {
+  if (s == "cylindrical") return GeometryKind::Cylindrical;
+  if (s == "spherical") return GeometryKind::Spherical;
+  if (s == "axisymmetric") return GeometryKind::Axisymmetric;
+  return GeometryKind::Cartesian;
+}
+
 void read_mesh(Deck& deck, RunConfig& cfg) {
   BlockGrid& g = cfg.grid;
   g.dim = static_cast<int>(deck.integer("mesh.dim"));
+  g.geometry = geometry_kind(deck.string("mesh.geometry"));
   const auto cells = deck.integers("mesh.cells");
   const auto lower = deck.reals("mesh.lower");
   const auto upper = deck.reals("mesh.upper");
@@ -210,6 +276,36 @@ void read_mesh(Deck& deck, RunConfig& cfg) {
                                       std::to_string(block_cells_with_ghosts) + " (use smaller blocks)");
   std::vector<long> resolved(block.begin(), block.end());
   deck.set("mesh.block_cells", YAML::Node(resolved));
+}
+
+// A curvilinear mesh: its dimension, r >= 0, the axis face at r = 0, no
+// periodic r, no gravity along r.
+void check_geometry(const Deck& deck, const RunConfig& cfg) {
+  const BlockGrid& g = cfg.grid;
+  const std::string name = deck.string("mesh.geometry");
+  const int need_dim = g.geometry == GeometryKind::Axisymmetric ? 2 : 1;
+  for (int s = 0; s < 2; ++s) {
+    const std::string key = s ? "boundary.x_upper" : "boundary.x_lower";
+    if (deck.string(key) == "axis" && (s == 1 || !is_curvilinear(g.geometry) || g.lower[0] != 0.0))
+      deck.fail(key, "'axis' is the face r = 0 of a curvilinear mesh (mesh.geometry cylindrical, spherical or "
+                     "axisymmetric with mesh.lower[0] = 0); expected outflow, reflecting, inflow or periodic here");
+  }
+  if (!is_curvilinear(g.geometry)) return;
+  if (g.dim != need_dim)
+    deck.fail("mesh.dim", "mesh.geometry " + name + " needs mesh.dim = " + std::to_string(need_dim) +
+                              (need_dim == 1 ? " (x is the radius)" : " (x is the radius r, y the axis z)") + ", got " +
+                              std::to_string(g.dim));
+  if (!(g.lower[0] >= 0.0))
+    deck.fail("mesh.lower", "expected mesh.lower[0] >= 0 (x is the radius in " + name + " geometry), got " +
+                                number(g.lower[0]));
+  const std::string xlo = deck.string("boundary.x_lower");
+  if (g.lower[0] == 0.0 && xlo != "axis" && xlo != "reflecting")
+    deck.fail("boundary.x_lower", "expected axis (the face r = 0 of a " + name + " mesh is the axis), got " + xlo);
+  if (cfg.boundary.kind[0][0] == BoundaryKind::Periodic)
+    deck.fail("boundary.x_lower", "expected outflow, reflecting, inflow or axis: the radius cannot be periodic");
+  if (cfg.granular.gravity_on && cfg.granular.gravity[0] != 0.0)
+    deck.fail("granular.gravity", "expected 0 along x: x is the radius in " + name +
+                                      " geometry, where a uniform gravity along r has no meaning");
 }
 
 void read_boundaries(const Deck& deck, RunConfig& cfg) {
@@ -259,6 +355,25 @@ void check_region_coverage(const Deck& deck, const YAML::Node& n, const std::str
                  deck.where(n).c_str(), path.c_str());
 }
 
+// A sphere of gas at the region's state whose internal energy p V/(gamma-1)
+// equals the charge's energy (how the thesis models a charge: Sec. 6.2-6.3).
+// Only where a sphere of the mesh's coordinates has a volume that means one:
+// 1D spherical, r-z centred on the axis and 3D (4/3 pi R^3); 1D cylindrical
+// and 2D planar (pi R^2 per unit length).
+double pocket_radius(const Deck& deck, const YAML::Node& n, const std::string& path, const RunConfig& cfg,
+                     const Region& reg, double energy) {
+  const BlockGrid& g = cfg.grid;
+  const double volume = energy * (cfg.eos.gamma - 1.0) / reg.state.gas.p;
+  const bool ball = (g.geometry == GeometryKind::Spherical) || (g.geometry == GeometryKind::Cartesian && g.dim == 3) ||
+                    (g.geometry == GeometryKind::Axisymmetric && reg.center[0] == 0.0);
+  const bool disk = (g.geometry == GeometryKind::Cylindrical) || (g.geometry == GeometryKind::Cartesian && g.dim == 2);
+  if (ball) return std::cbrt(3.0 * volume / (4.0 * kPi));
+  if (disk) return std::sqrt(volume / kPi);
+  throw InputError(deck.where(n), path + ".radius",
+                   "missing required key: a pocket's radius follows from its energy only in 1D spherical or "
+                   "cylindrical, 2D planar, 3D, or r-z with the centre on the axis (center[0] = 0)");
+}
+
 void read_initial(const Deck& deck, RunConfig& cfg) {
   cfg.initial.background = mixture_state_from_node(deck, deck.node("initial.state"), "initial.state", cfg);
   if (deck.has("initial.shock")) {
@@ -304,6 +419,12 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
     };
     Region reg;
     const std::string shape = n["shape"].as<std::string>();
+    const bool has_energy = static_cast<bool>(n["energy"]), has_tnt = static_cast<bool>(n["tnt_mass"]);
+    if (has_energy && has_tnt)
+      throw InputError(deck.where(n), path, "give at most one of 'energy' and 'tnt_mass' (got both)");
+    const bool charge = has_energy || has_tnt;
+    const double energy = has_energy ? n["energy"].as<double>() : has_tnt ? n["tnt_mass"].as<double>() * kTntJoulesPerKg : 0;
+    const bool pocket = charge && n["state"] && shape == "sphere" && !n["radius"];
     if (shape == "halfspace") {
       reg.shape = RegionShape::HalfSpace;
       reg.axis = axis_index(n["axis"].as<std::string>());
@@ -315,13 +436,35 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
       reg.shape = RegionShape::Box;
       point("lower", reg.lower);
       point("upper", reg.upper);
+    } else if (shape == "cylinder") {
+      reg.shape = RegionShape::Cylinder;
+      reg.axis = axis_index(n["axis"].as<std::string>());
+      point("center", reg.center);
+      reg.radius = need("radius").as<double>();
+      if (n["length"]) reg.half_length = 0.5 * n["length"].as<double>();
     } else {
       reg.shape = RegionShape::Sphere;
       point("center", reg.center);
-      reg.radius = need("radius").as<double>();
+      reg.radius = pocket ? 0.0 : need("radius").as<double>();
     }
-    reg.state = mixture_state_from_node(deck, n["state"], path + ".state", cfg);
+    if (!n["state"] && !charge)
+      throw InputError(deck.where(n), path + ".state",
+                       "missing required key: a region needs a state, or an energy or tnt_mass (a charge)");
+    if (n["state"]) reg.state = mixture_state_from_node(deck, n["state"], path + ".state", cfg);
+    if (pocket) reg.radius = pocket_radius(deck, n, path, cfg, reg, energy);
     check_region_coverage(deck, n, path, reg, cfg.grid);
+    if (charge && !pocket) {
+      if (n["state"])
+        throw InputError(deck.where(n), path + ".state",
+                         "a charge adds its energy to the state already there: give a state or an energy, not both "
+                         "(a sphere with a state, an energy and no radius is a pocket of that gas holding the energy)");
+      const PaintedCells painted = painted_cells(reg, cfg.grid);
+      if (painted.count == 0 || !(painted.volume > 0))
+        throw InputError(deck.where(n), path, "the charge covers no cell centre (it is smaller than one cell or "
+                                              "outside the domain); enlarge it or refine the mesh");
+      reg.deposit = true;
+      reg.energy_density = energy / painted.volume;
+    }
     cfg.initial.regions.push_back(reg);
   }
 }
@@ -371,6 +514,7 @@ RunConfig make_run_config(Deck& deck) {
   read_mesh(deck, cfg);
   read_granular(deck, cfg);
   read_boundaries(deck, cfg);
+  check_geometry(deck, cfg);
   read_initial(deck, cfg);
 
   cfg.reconstruction = deck.string("numerics.reconstruction") == "muscl" ? Reconstruction::Muscl

@@ -90,7 +90,7 @@ struct SchemaBuilder {
 
 std::vector<KeySpec> build_schema() {
   SchemaBuilder s;
-  const std::vector<std::string> bc = {"outflow", "reflecting", "inflow", "periodic"};
+  const std::vector<std::string> bc = {"outflow", "reflecting", "inflow", "periodic", "axis"};
 
   s.section("problem", "what is run and for how long", true);
   s.string("problem.name", "run", "name of the run; default output basename");
@@ -99,7 +99,9 @@ std::vector<KeySpec> build_schema() {
 
   s.section("mesh", "domain and blocks", true);
   s.integer("mesh.dim", "", 1, 3, "number of space dimensions").required = true;
-  s.choice("mesh.geometry", "cartesian", {"cartesian"}, "coordinate system");
+  s.choice("mesh.geometry", "cartesian", {"cartesian", "cylindrical", "spherical", "axisymmetric"},
+           "coordinate system: cartesian (1-3D), cylindrical or spherical (1D, x = r), axisymmetric (2D r-z, "
+           "x = r, y = z); curvilinear meshes need mesh.lower[0] >= 0 and the axis boundary at r = 0");
   s.list("mesh.cells", KeyType::IntList, 1, 3, 1, 1e9, "cells per dimension (one entry per dimension)")
       .required = true;
   s.list("mesh.block_cells", KeyType::IntList, 1, 3, 1, 1e9,
@@ -113,7 +115,8 @@ std::vector<KeySpec> build_schema() {
     s.choice(f, "outflow", bc,
              std::string("condition at the ") + face +
                  " face: outflow (zero gradient), reflecting (symmetry wall), inflow (fixed state), "
-                 "periodic (both faces of the axis)");
+                 "periodic (both faces of the axis), axis (r = 0 of a curvilinear mesh: symmetric ghosts, "
+                 "a face of zero area)");
     s.section(f + "_inflow", std::string("fixed gas state for an inflow ") + face + " face")
         .only_if_given = true;
     s.boolean(f + "_inflow.post_shock", "false",
@@ -183,16 +186,26 @@ std::vector<KeySpec> build_schema() {
            "direction of travel; the shocked gas lies behind");
   s.add("initial.regions", KeyType::SectionList,
         "regions painted over the background, in order (later regions win)");
-  s.choice("initial.regions[].shape", "", {"halfspace", "box", "sphere"}, "region shape").required = true;
-  s.choice("initial.regions[].axis", "x", {"x", "y", "z"}, "halfspace: normal axis");
+  s.choice("initial.regions[].shape", "", {"halfspace", "box", "sphere", "cylinder"}, "region shape").required = true;
+  s.choice("initial.regions[].axis", "x", {"x", "y", "z"},
+           "halfspace: normal axis; cylinder: the cylinder's axis (y is the symmetry axis in axisymmetric r-z)");
   s.choice("initial.regions[].side", "below", {"below", "above"},
            "halfspace: the side of `position` the region covers");
   s.real("initial.regions[].position", "", -1e300, 1e300, "halfspace: plane position [m]");
   s.list("initial.regions[].lower", KeyType::RealList, 1, 3, -1e300, 1e300, "box: lower corner [m]");
   s.list("initial.regions[].upper", KeyType::RealList, 1, 3, -1e300, 1e300, "box: upper corner [m]");
-  s.list("initial.regions[].center", KeyType::RealList, 1, 3, -1e300, 1e300, "sphere: centre [m]");
-  s.real("initial.regions[].radius", "", 0, 1e300, "sphere: radius [m]", true);
-  s.section("initial.regions[].state", "gas state inside the region", true);
+  s.list("initial.regions[].center", KeyType::RealList, 1, 3, -1e300, 1e300, "sphere, cylinder: centre [m]");
+  s.real("initial.regions[].radius", "", 0, 1e300,
+         "sphere, cylinder: radius [m] (a sphere with a state and an energy may omit it: see energy)", true);
+  s.real("initial.regions[].length", "", 0, 1e300, "cylinder: length along its axis, centred on center [m] (default: "
+         "unbounded)", true);
+  s.real("initial.regions[].energy", "", 0, 1e300,
+         "a charge [J; per unit length in 1D cylindrical and 2D planar, per unit area in 1D planar]: without a "
+         "state, added as gas internal energy spread evenly over the region's cells; with a state and no radius, "
+         "a sphere (or circle) of that gas whose internal energy p V/(gamma-1) is this energy", true);
+  s.real("initial.regions[].tnt_mass", "", 0, 1e300,
+         "the charge's energy given as a TNT mass [kg], at 4.184e6 J per kg of TNT (units as for energy)", true);
+  s.section("initial.regions[].state", "gas state inside the region (omit for a charge that adds energy)");
   s.gas_state("initial.regions[].state", "the region");
 
   s.section("output", "files written");

@@ -4,9 +4,9 @@
 
 namespace grainshock {
 
-std::vector<double> conserved_totals(const FieldView& U, const BlockGrid& g, int ncomp) {
+std::vector<double> conserved_totals(const FieldView& U, const BlockGrid& g, const BlockGeometry& geom, int ncomp) {
   std::vector<double> sums(ncomp, 0.0);
-  Kokkos::parallel_reduce("diagnostics::conserved_totals", interior_cells(g), ConservedTotalsKernel{U, g, ncomp}, sums.data());
+  Kokkos::parallel_reduce("diagnostics::conserved_totals", interior_cells(g), ConservedTotalsKernel{U, geom, ncomp}, sums.data());
   return sums;
 }
 

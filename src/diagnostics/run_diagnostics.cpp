@@ -14,7 +14,7 @@ HistoryRow history_row(Simulation& sim, double edge_alpha) {
   const int n = v.num_conserved() + 3 * v.nbins;
   std::vector<double> r(n, 0.0);
   Kokkos::parallel_reduce("diagnostics::mixture_totals", interior_cells(g),
-                          MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, g, v, edge_alpha, n}, r.data());
+                          MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, g, sim.geometry(), v, edge_alpha, n}, r.data());
   const char* axes[3] = {"x", "y", "z"};
   HistoryRow row;
   double mass = r[v.gas_density()], energy = r[v.gas_energy()], momentum[3] = {0, 0, 0};

@@ -9,9 +9,11 @@
 #include "grainshock/numerics/cfl.hpp"
 #include "grainshock/numerics/flux_divergence.hpp"
 #include "grainshock/numerics/runge_kutta.hpp"
+#include "grainshock/physics/coupling/bin_hoop_pressure.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/source_kernel.hpp"
 #include "grainshock/physics/gas/gas_kernels.hpp"
+#include "grainshock/physics/gas/hoop_pressure.hpp"
 #include "grainshock/problems/initial_conditions.hpp"
 
 namespace grainshock {
@@ -75,6 +77,7 @@ Simulation::Simulation(const RunConfig& config) : config_(config) {
   model_ = make_granular_model(config_.granular);
   sources_ = make_source_model(config_.granular);
   fields_.allocate(config_.grid, layout_, config_.integrator == Integrator::Rk4);
+  geometry_ = make_block_geometry(config_.grid);
   ghost_rules_ = make_ghost_rules(config_, layout_);
   paint_initial_state(fields_.U, config_.grid, layout_, config_.eos, config_.granular.bins, config_.initial);
 }
@@ -179,18 +182,37 @@ void Simulation::face_fluxes() {
 void Simulation::compute_rhs() {
   update_primitives();
   const BlockGrid& g = config_.grid;
+  const bool curved = is_curvilinear(g.geometry);
   face_fluxes<0>();
   if (g.dim > 1) face_fluxes<1>();
   if (g.dim > 2) face_fluxes<2>();
-  Kokkos::parallel_for("numerics::flux_divergence", interior_cells(g),
-                       FluxDivergence{fields_.flux[0], fields_.flux[1], fields_.flux[2], fields_.dU, g,
-                                      layout_.num_conserved()});
-  if (granular())
-    Kokkos::parallel_for("granular::nonconservative_terms", interior_cells(g),
-                         NonConservativeTerms{fields_.W, fields_.C, fields_.A[0], fields_.A[1], fields_.A[2],
-                                              fields_.dU, layout_, g});
+  const auto interior = interior_cells(g);
+  const int nc = layout_.num_conserved();
+  const auto& F = fields_.flux;
+  if (curved)
+    Kokkos::parallel_for("numerics::flux_divergence_curvilinear", interior,
+                         FluxDivergence<true>{F[0], F[1], F[2], fields_.dU, g, geometry_, nc});
+  else
+    Kokkos::parallel_for("numerics::flux_divergence", interior,
+                         FluxDivergence<false>{F[0], F[1], F[2], fields_.dU, g, geometry_, nc});
+  if (curved && !granular())
+    Kokkos::parallel_for("gas::hoop_pressure", interior, gas::GasHoopPressure{fields_.W, fields_.dU, layout_, geometry_});
+  if (granular()) {
+    const auto& A = fields_.A;
+    if (curved) {
+      Kokkos::parallel_for("granular::nonconservative_terms_curvilinear", interior,
+                           NonConservativeTerms<true>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_, g,
+                                                      geometry_});
+      Kokkos::parallel_for("granular::hoop_pressure", interior,
+                           BinHoopPressure{fields_.C, fields_.dU, layout_, geometry_});
+    } else {
+      Kokkos::parallel_for("granular::nonconservative_terms", interior,
+                           NonConservativeTerms<false>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_, g,
+                                                       geometry_});
+    }
+  }
   if (granular() && config_.granular.lift)
-    Kokkos::parallel_for("granular::lift", interior_cells(g),
+    Kokkos::parallel_for("granular::lift", interior,
                          LiftForce{fields_.W, fields_.dU, layout_, g, config_.granular.lift_coefficient});
 }
 
@@ -203,7 +225,7 @@ void Simulation::advance(double dt) {
     if (granular() && out == fields_.U) {
       double clipped = 0;
       Kokkos::parallel_reduce("granular::clip_negative_mass", interior,
-                              ClipNegativeBinMass{fields_.U, layout_, config_.grid}, clipped);
+                              ClipNegativeBinMass{fields_.U, layout_, geometry_}, clipped);
       clipped_mass_ += clipped;
     }
   };
@@ -273,7 +295,7 @@ double Simulation::advance_with_retry(double dt) {
 }
 
 std::vector<double> Simulation::totals() const {
-  return conserved_totals(fields_.U, config_.grid, layout_.num_conserved());
+  return conserved_totals(fields_.U, config_.grid, geometry_, layout_.num_conserved());
 }
 
 }  // namespace grainshock

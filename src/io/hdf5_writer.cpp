@@ -175,6 +175,8 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
     write_string_dataset(file.id, "deck", meta.deck_yaml, {"", "the resolved deck of the run (YAML)"}, path);
     if (meta.deck_yaml.size() < kMaxAttributeBytes) write_string_attribute(file.id, "deck", meta.deck_yaml, path);
     write_string_attribute(file.id, "version", meta.version, path);
+    static const char* geometry_names[4] = {"cartesian", "cylindrical", "spherical", "axisymmetric"};
+    write_string_attribute(file.id, "geometry", geometry_names[static_cast<int>(snap.grid.geometry)], path);
     write_blocks(file.id, g, path);
     H5Handle fields{make_group(file.id, "fields"), H5Gclose};
     if (fields.id < 0) throw RunError("HDF5: cannot create /fields in " + path);

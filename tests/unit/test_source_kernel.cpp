@@ -154,7 +154,7 @@ TEST(ClipNegativeBinMass, OnlyTheMassChangesAndItIsCounted) {
   Kokkos::deep_copy(U, h);
   double clipped = 0;
   Kokkos::parallel_reduce("test::clip", Kokkos::MDRangePolicy<Kokkos::Rank<4>>({0, 0, 0, 0}, {1, 1, 1, 1}),
-                          grainshock::ClipNegativeBinMass{U, v, g}, clipped);
+                          grainshock::ClipNegativeBinMass{U, v, grainshock::make_block_geometry(g)}, clipped);
   Kokkos::deep_copy(h, U);
   EXPECT_DOUBLE_EQ(clipped, 2e-12 * 0.1 * 0.2);
   EXPECT_EQ(h(0, v.bin_density(1), 0, 0, 0), 0.0);

@@ -274,7 +274,8 @@ std::string bin_states(int n, int dim, double alpha_total, double u, double v, d
 double granular_kinetic_energy(gs::Simulation& sim) {
   const auto s = gs::take_snapshot(sim);
   const auto& g = s.grid;
-  const double vol = g.cell_volume();
+  double vol = 1;  // Cartesian decks only
+  for (int d = 0; d < g.dim; ++d) vol *= g.dx[d];
   const char* bv[3] = {".u", ".v", ".w"};
   double ke = 0;
   for (int l = 0; l < sim.layout().nbins; ++l) {

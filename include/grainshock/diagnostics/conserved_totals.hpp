@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/state/fields.hpp"
 
 namespace grainshock {
@@ -12,11 +13,11 @@ struct ConservedTotalsKernel {
   using value_type = double[];
   using size_type = int;
   FieldView U;
-  BlockGrid grid;
+  BlockGeometry geom;
   int value_count;  // number of components, read by Kokkos for array reductions
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, value_type sum) const {
-    const double vol = grid.cell_volume();
+    const double vol = geom.cell_volume(b, i);
     for (int c = 0; c < value_count; ++c) sum[c] += U(b, c, k, j, i) * vol;
   }
   KOKKOS_INLINE_FUNCTION void init(value_type sum) const {
@@ -33,6 +34,6 @@ struct ConservedTotalsKernel {
   }
 };
 
-std::vector<double> conserved_totals(const FieldView& U, const BlockGrid& grid, int ncomp);
+std::vector<double> conserved_totals(const FieldView& U, const BlockGrid& grid, const BlockGeometry& geom, int ncomp);
 
 }  // namespace grainshock

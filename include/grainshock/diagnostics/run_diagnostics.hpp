@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/state/fields.hpp"
 #include "grainshock/state/variables.hpp"
 
@@ -23,6 +24,7 @@ struct MixtureDiagnosticsKernel {
   using size_type = int;
   FieldView U, W;
   BlockGrid grid;
+  BlockGeometry geom;
   VariableLayout vars;
   double edge_alpha;
   int value_count;
@@ -31,7 +33,7 @@ struct MixtureDiagnosticsKernel {
   KOKKOS_INLINE_FUNCTION int edge(int l) const { return vars.num_conserved() + vars.nbins + 2 * l; }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, value_type v) const {
-    const double vol = grid.cell_volume();
+    const double vol = geom.cell_volume(b, i);
     for (int c = 0; c < vars.num_conserved(); ++c) v[c] += U(b, c, k, j, i) * vol;
     int bc[3];
     grid.block_coords(b, bc);

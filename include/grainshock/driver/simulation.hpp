@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "grainshock/core/config.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/mesh/ghost_fill.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/source_kernel.hpp"
@@ -37,6 +38,8 @@ class Simulation {
 
   const RunConfig& config() const { return config_; }
   const BlockGrid& grid() const { return config_.grid; }
+  // Cell volumes and face areas of every block (mesh/geometry.hpp).
+  const BlockGeometry& geometry() const { return geometry_; }
   const VariableLayout& layout() const { return layout_; }
   SolutionFields& fields() { return fields_; }
 
@@ -63,6 +66,7 @@ class Simulation {
   GranularModel model_;
   SourceModel sources_;
   SolutionFields fields_;
+  BlockGeometry geometry_;
   GhostComponentRules ghost_rules_;
   double time_ = 0;
   long step_ = 0;

@@ -7,8 +7,13 @@
 
 namespace grainshock {
 
+// Coordinate system of the mesh (mesh/geometry.hpp). Curvilinear kinds take
+// x as the radius: 1D cylindrical and spherical, 2D axisymmetric r-z.
+enum class GeometryKind : int { Cartesian = 0, Cylindrical = 1, Spherical = 2, Axisymmetric = 3 };
+
 struct BlockGrid {
   int dim = 1;
+  GeometryKind geometry = GeometryKind::Cartesian;
   int ng = 2;                      // ghost layers in active dimensions
   int cells[3] = {1, 1, 1};        // interior cells per block
   int blocks[3] = {1, 1, 1};       // blocks per dimension
@@ -37,11 +42,6 @@ struct BlockGrid {
   // Cell-centre coordinate of local (with-ghost) index `l` along d.
   KOKKOS_INLINE_FUNCTION double center(int d, int bc_d, int l) const {
     return lower[d] + (global_index(d, bc_d, l) + 0.5) * dx[d];
-  }
-  KOKKOS_INLINE_FUNCTION double cell_volume() const {
-    double v = 1;
-    for (int d = 0; d < dim; ++d) v *= dx[d];
-    return v;
   }
   long long interior_cells() const {
     long long n = 1;

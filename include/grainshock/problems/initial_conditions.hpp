@@ -12,15 +12,22 @@
 
 namespace grainshock {
 
-enum class RegionShape : int { HalfSpace = 0, Box = 1, Sphere = 2 };
+enum class RegionShape : int { HalfSpace = 0, Box = 1, Sphere = 2, Cylinder = 3 };
 
+// A region either sets the state of the cells whose centre it contains
+// (later regions win), or, as a charge, adds `energy_density` [J/m^3] to the
+// gas total energy of those cells on top of whatever state they hold.
+// Coordinates are the mesh's own: (r) or (r, z) on curvilinear meshes.
 struct Region {
   RegionShape shape = RegionShape::Box;
-  int axis = 0;
+  int axis = 0;                      // halfspace normal; cylinder axis
   bool below = true;                 // halfspace: the side of `position` covered
   double position = 0;
   double lower[3] = {-1e300, -1e300, -1e300}, upper[3] = {1e300, 1e300, 1e300};
   double center[3] = {0, 0, 0}, radius = 0;
+  double half_length = 1e300;        // cylinder: half its length along the axis
+  bool deposit = false;              // a charge: adds energy_density, keeps the state
+  double energy_density = 0;
   MixturePrimitive state;
 
   KOKKOS_INLINE_FUNCTION bool contains(const double x[3], int dim) const {
@@ -34,6 +41,13 @@ struct Region {
         double r2 = 0;
         for (int d = 0; d < dim; ++d) r2 += (x[d] - center[d]) * (x[d] - center[d]);
         return r2 < radius * radius;
+      }
+      case RegionShape::Cylinder: {
+        double r2 = 0;
+        for (int d = 0; d < dim; ++d)
+          if (d != axis) r2 += (x[d] - center[d]) * (x[d] - center[d]);
+        const bool along = axis >= dim || (x[axis] - center[axis] < half_length && center[axis] - x[axis] < half_length);
+        return along && r2 < radius * radius;
       }
     }
     return false;
@@ -61,10 +75,17 @@ struct PaintInitialState {
     double x[3];
     for (int d = 0; d < 3; ++d) x[d] = grid.center(d, bc[d], local[d]);
     int inside = -1;
-    for (int r = 0; r < static_cast<int>(regions.extent(0)); ++r)
-      if (regions(r).contains(x, grid.dim)) inside = r;
+    double added_energy = 0;
+    for (int r = 0; r < static_cast<int>(regions.extent(0)); ++r) {
+      if (!regions(r).contains(x, grid.dim)) continue;
+      if (regions(r).deposit)
+        added_energy += regions(r).energy_density;
+      else
+        inside = r;
+    }
     double u[kMaxConserved];
     mixture_to_conserved(inside >= 0 ? regions(inside).state : background, vars, bins, eos, u);
+    u[vars.gas_energy()] += added_energy;
     for (int c = 0; c < vars.num_conserved(); ++c) U(b, c, k, j, i) = u[c];
   }
 };

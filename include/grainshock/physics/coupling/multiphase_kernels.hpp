@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/numerics/reconstruction.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
@@ -233,10 +234,22 @@ struct GranularFaceFlux {
 // -alpha_g grad p_g (gas momentum), -p_g div(sum alpha_m u_m) (gas energy),
 // -alpha_l grad p_g (bin momentum), -p_s,l div u_l (PTE; p_s without
 // friction). The face values come from the face kernels (A per direction).
+// CURVILINEAR: the divergences along r are area-weighted (mesh/geometry.hpp);
+// the gradient keeps its planar form, which is exact in every geometry.
+template <bool CURVILINEAR = false>
 struct NonConservativeTerms {
   FieldView W, C, A0, A1, A2, dU;
   VariableLayout vars;
   BlockGrid grid;
+  BlockGeometry geom;
+
+  // Divergence along d of face quantity q.
+  KOKKOS_INLINE_FUNCTION double divergence(const FieldView& A, int q, int d, int b, int k, int j, int i) const {
+    const int di = d == 0, dj = d == 1, dk = d == 2;
+    const double lo = A(b, q, k, j, i), hi = A(b, q, k + dk, j + dj, i + di);
+    if (CURVILINEAR && d == 0) return geom.r_divergence(b, i, lo, hi);
+    return (hi - lo) / grid.dx[d];
+  }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     double alpha_s = 0;
@@ -247,10 +260,9 @@ struct NonConservativeTerms {
     for (int d = 0; d < vars.dim; ++d) {
       const FieldView& A = d == 0 ? A0 : d == 1 ? A1 : A2;
       const int di = d == 0, dj = d == 1, dk = d == 2;
-      const double inv_dx = 1.0 / grid.dx[d];
-      grad_p[d] = (A(b, vars.face_gas_pressure(), k + dk, j + dj, i + di) - A(b, vars.face_gas_pressure(), k, j, i)) * inv_dx;
-      div_alpha_u +=
-          (A(b, vars.face_alpha_velocity(), k + dk, j + dj, i + di) - A(b, vars.face_alpha_velocity(), k, j, i)) * inv_dx;
+      grad_p[d] = (A(b, vars.face_gas_pressure(), k + dk, j + dj, i + di) - A(b, vars.face_gas_pressure(), k, j, i)) /
+                  grid.dx[d];
+      div_alpha_u += divergence(A, vars.face_alpha_velocity(), d, b, k, j, i);
     }
     for (int d = 0; d < vars.dim; ++d) dU(b, vars.gas_momentum(d), k, j, i) -= alpha_g * grad_p[d];
     dU(b, vars.gas_energy(), k, j, i) -= p_g * div_alpha_u;
@@ -259,10 +271,8 @@ struct NonConservativeTerms {
       double div_u = 0;
       for (int d = 0; d < vars.dim; ++d) {
         const FieldView& A = d == 0 ? A0 : d == 1 ? A1 : A2;
-        const int di = d == 0, dj = d == 1, dk = d == 2;
         dU(b, vars.bin_momentum(l, d), k, j, i) -= alpha * grad_p[d];
-        div_u += (A(b, vars.face_bin_velocity(l), k + dk, j + dj, i + di) - A(b, vars.face_bin_velocity(l), k, j, i)) /
-                 grid.dx[d];
+        div_u += divergence(A, vars.face_bin_velocity(l), d, b, k, j, i);
       }
       dU(b, vars.bin_pte(l), k, j, i) -= C(b, vars.closure_solids_pressure(l), k, j, i) * div_u;
     }
@@ -274,7 +284,9 @@ struct NonConservativeTerms {
 // gives eq. 5.1's f_y = C_l alpha rho_g (u_s - u_g)(dv_g/dx - du_g/dy). The
 // gas takes -f_l, and its energy loses f_l . v_l, the work done on the bin,
 // so mixture momentum and energy are unchanged. Central differences for the
-// curl; 2D and 3D only.
+// curl; 2D and 3D only. In r-z (x = r, y = z) the azimuthal vorticity
+// du_r/dz - du_z/dr has no metric term, and (r, z, -theta) is right-handed,
+// so the planar formula with omega_z = dv/dx - du/dy holds unchanged.
 KOKKOS_INLINE_FUNCTION void magnus_lift(double C_l, double alpha, double rho_g, const double slip[3],
                                         const double omega[3], double f[3]) {
   // slip = v_g - v_s
@@ -338,13 +350,13 @@ struct LiftForce {
 struct ClipNegativeBinMass {
   FieldView U;
   VariableLayout vars;
-  BlockGrid grid;
+  BlockGeometry geom;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, double& clipped) const {
     for (int l = 0; l < vars.nbins; ++l) {
       const double arho = U(b, vars.bin_density(l), k, j, i);
       if (arho >= 0.0) continue;
-      clipped -= arho * grid.cell_volume();
+      clipped -= arho * geom.cell_volume(b, i);
       U(b, vars.bin_density(l), k, j, i) = 0.0;
       // The bin's momentum and energies go to the gas, so that only the mass
       // (counted in `clipped`) is changed by the clip.

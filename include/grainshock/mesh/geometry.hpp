@@ -1,0 +1,76 @@
+#pragma once
+// Cell volumes and face areas in planar and curvilinear coordinates.
+//
+// The radial coordinate is always the first one (x = r): 1D cylindrical and
+// 1D spherical (x = r), and 2D axisymmetric r-z (x = r, y = z). Only faces
+// normal to r change area with position, so a block's geometry is a pair of
+// arrays along i: the area of each r-face and the volume of each cell's
+// radial shell. Volumes and areas include the full angle (2 pi or 4 pi), so
+// volume sums are physical volumes: kg and J in spherical and r-z, per metre
+// of length in 1D cylindrical. Faces normal to z in r-z have area equal to
+// the shell volume per unit length, so their divergence keeps its planar
+// form dF/dz.
+//
+// Each block gets its own arrays, built from its own corner and spacing, so
+// blocks of different sizes (refinement levels) carry theirs.
+#include <Kokkos_Core.hpp>
+
+#include "grainshock/mesh/block_grid.hpp"
+
+namespace grainshock {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Power of r in the area of a face normal to r (A ~ r^p).
+KOKKOS_INLINE_FUNCTION int radial_power(GeometryKind g) {
+  return g == GeometryKind::Spherical ? 2 : g == GeometryKind::Cartesian ? 0 : 1;
+}
+
+KOKKOS_INLINE_FUNCTION bool is_curvilinear(GeometryKind g) { return g != GeometryKind::Cartesian; }
+
+// Area of the face normal to r at radius r (full angle; per unit length of z
+// in r-z and 1D cylindrical; 1 in Cartesian, per unit transverse area).
+KOKKOS_INLINE_FUNCTION double radial_face_area(GeometryKind g, double r) {
+  switch (g) {
+    case GeometryKind::Cartesian: return 1.0;
+    case GeometryKind::Spherical: return 4.0 * kPi * r * r;
+    default: return 2.0 * kPi * r;
+  }
+}
+
+// Volume between radii r0 < r1 (full angle, same units as the area), in the
+// factored forms that keep thin shells far from the axis accurate.
+KOKKOS_INLINE_FUNCTION double radial_shell_volume(GeometryKind g, double r0, double r1) {
+  const double dr = r1 - r0;
+  switch (g) {
+    case GeometryKind::Cartesian: return dr;
+    case GeometryKind::Spherical: return (4.0 * kPi / 3.0) * dr * (r1 * r1 + r1 * r0 + r0 * r0);
+    default: return kPi * dr * (r1 + r0);
+  }
+}
+
+// Per block, along i (ghosts included): the area of the lower r-face of
+// local cell i (i = 0..extent, the last one the upper face of the last
+// cell), 1 / the radial volume of cell i, and the geometric source factor
+// (A(i+1) - A(i)) / V(i): the hoop term a pressure p carried in an r-flux
+// needs, p dA/dV, so that a uniform pressure exerts no net radial force.
+struct BlockGeometry {
+  GeometryKind kind = GeometryKind::Cartesian;
+  Kokkos::View<double**> r_face_area;       // (block, i)
+  Kokkos::View<double**> inv_radial_volume;  // (block, i)
+  Kokkos::View<double**> radial_volume;      // (block, i)
+  Kokkos::View<double**> hoop_factor;        // (block, i)
+  double transverse_volume = 1;              // product of the spacings of the other active dimensions
+
+  KOKKOS_INLINE_FUNCTION double cell_volume(int b, int i) const { return radial_volume(b, i) * transverse_volume; }
+  // Divergence along r of a face quantity q (face i = lower face of cell i).
+  template <class FaceValue>
+  KOKKOS_INLINE_FUNCTION double r_divergence(int b, int i, const FaceValue& q_lower, const FaceValue& q_upper) const {
+    return (r_face_area(b, i + 1) * q_upper - r_face_area(b, i) * q_lower) * inv_radial_volume(b, i);
+  }
+};
+
+// The geometry of every block of a uniform grid.
+BlockGeometry make_block_geometry(const BlockGrid& grid);
+
+}  // namespace grainshock
