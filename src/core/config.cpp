@@ -284,6 +284,13 @@ void check_geometry(const Deck& deck, const RunConfig& cfg) {
   const BlockGrid& g = cfg.grid;
   const std::string name = deck.string("mesh.geometry");
   const int need_dim = g.geometry == GeometryKind::Axisymmetric ? 2 : 1;
+  if (is_curvilinear(g.geometry) && g.dim != need_dim)
+    deck.fail("mesh.dim", "mesh.geometry " + name + " needs mesh.dim = " + std::to_string(need_dim) +
+                              (need_dim == 1 ? " (x is the radius)" : " (x is the radius r, y the axis z)") + ", got " +
+                              std::to_string(g.dim));
+  if (is_curvilinear(g.geometry) && !(g.lower[0] >= 0.0))
+    deck.fail("mesh.lower", "expected mesh.lower[0] >= 0 (x is the radius in " + name + " geometry), got " +
+                                number(g.lower[0]));
   for (int s = 0; s < 2; ++s) {
     const std::string key = s ? "boundary.x_upper" : "boundary.x_lower";
     if (deck.string(key) == "axis" && (s == 1 || !is_curvilinear(g.geometry) || g.lower[0] != 0.0))
@@ -291,13 +298,6 @@ void check_geometry(const Deck& deck, const RunConfig& cfg) {
                      "axisymmetric with mesh.lower[0] = 0); expected outflow, reflecting, inflow or periodic here");
   }
   if (!is_curvilinear(g.geometry)) return;
-  if (g.dim != need_dim)
-    deck.fail("mesh.dim", "mesh.geometry " + name + " needs mesh.dim = " + std::to_string(need_dim) +
-                              (need_dim == 1 ? " (x is the radius)" : " (x is the radius r, y the axis z)") + ", got " +
-                              std::to_string(g.dim));
-  if (!(g.lower[0] >= 0.0))
-    deck.fail("mesh.lower", "expected mesh.lower[0] >= 0 (x is the radius in " + name + " geometry), got " +
-                                number(g.lower[0]));
   const std::string xlo = deck.string("boundary.x_lower");
   if (g.lower[0] == 0.0 && xlo != "axis" && xlo != "reflecting")
     deck.fail("boundary.x_lower", "expected axis (the face r = 0 of a " + name + " mesh is the axis), got " + xlo);

@@ -381,3 +381,116 @@ TEST(SedovBlast, AxisymmetricIsSphericalAgainstSelfSimilarSolution) {
   check_blast({"r-z, gamma 1.4", gs::GeometryKind::Axisymmetric, 3, 1.4}, 64);
   check_blast({"r-z, gamma 1.2", gs::GeometryKind::Axisymmetric, 3, 1.2}, 64);
 }
+
+// ---------------------------------------------------------------------------
+// A planar dusty shock far from the axis.
+// ---------------------------------------------------------------------------
+
+namespace {
+
+// A Mach 1.5 shock running into air laden with 10 um grains (alpha 1e-3),
+// relaxing behind the front, on r (or x) in [R0, R0 + 1] m.
+std::string dusty_shock_deck(const std::string& geometry, double r0) {
+  char mesh[400];
+  if (geometry == "axisymmetric")
+    std::snprintf(mesh, sizeof mesh,
+                  "mesh: {dim: 2, geometry: axisymmetric, cells: [200, 4], block_cells: [50, 4], lower: [%.1f, 0.0], "
+                  "upper: [%.1f, 0.02]}\nboundary: {y_lower: periodic, y_upper: periodic}\n",
+                  r0, r0 + 1.0);
+  else
+    std::snprintf(mesh, sizeof mesh,
+                  "mesh: {dim: 1, geometry: %s, cells: [200], block_cells: [50], lower: [%.1f], upper: [%.1f]}\n",
+                  geometry.c_str(), r0, r0 + 1.0);
+  char shock[120];
+  std::snprintf(shock, sizeof shock, "  shock: {mach: 1.5, position: %.1f}\n", r0 + 0.2);
+  return std::string("problem: {t_end: 1.0e-3}\n") + mesh +
+         "granular:\n  bins:\n    - {diameter: 10.0e-6, density: 2500.0, cv: 800.0}\n"
+         "initial:\n  state: {T: 300.0, p: 1.0e5, bins: [{alpha: 1.0e-3}]}\n" +
+         shock;
+}
+
+struct Profiles {
+  std::vector<double> p, alpha;
+};
+
+Profiles dusty_shock_profiles(const std::string& geometry, double r0) {
+  auto sim = gs::testing::make_simulation(dusty_shock_deck(geometry, r0));
+  gs::testing::run_to(sim, 1.0e-3);
+  const auto s = gs::take_snapshot(sim);
+  Profiles out;
+  for (const char* name : {"gas.p", "bin1.alpha"}) {
+    const auto r = rays(s, name);
+    auto& dst = name[0] == 'g' ? out.p : out.alpha;
+    for (const auto& [x, v] : r[s.grid.dim == 1 ? 0 : 1]) dst.push_back(v);
+  }
+  return out;
+}
+
+// Sum |a - b| over sum |b - b_ahead|: the difference against the size of
+// the disturbance.
+double relative_l1(const std::vector<double>& a, const std::vector<double>& b) {
+  double diff = 0, size = 0;
+  for (size_t n = 0; n < a.size(); ++n) {
+    diff += std::fabs(a[n] - b[n]);
+    size += std::fabs(b[n] - b.back());
+  }
+  return diff / size;
+}
+
+}  // namespace
+
+// At R0 = 1000 m the 0.5 m the front travels change the face area by 0.05 %
+// and the hoop terms act at the L/R0 = 1e-3 level, so each curvilinear run
+// must reproduce the planar profiles of gas pressure and particle volume
+// fraction to within that order; at R0 = 1 m (measured alongside) the
+// geometry is visible, which shows the comparison can tell.
+TEST(CurvilinearFarFromAxis, PlanarDustyShockReproduced) {
+  const auto planar = dusty_shock_profiles("cartesian", 1000.0);
+  for (const char* geometry : {"cylindrical", "spherical", "axisymmetric"}) {
+    const auto far = dusty_shock_profiles(geometry, 1000.0);
+    const auto near = dusty_shock_profiles(geometry, 1.0);
+    const auto planar_near = dusty_shock_profiles("cartesian", 1.0);
+    const double dp = relative_l1(far.p, planar.p), da = relative_l1(far.alpha, planar.alpha);
+    const double dp_near = relative_l1(near.p, planar_near.p), da_near = relative_l1(near.alpha, planar_near.alpha);
+    std::printf("dusty shock %-13s: relative L1 against planar at R0 = 1000 m: p %.2e alpha %.2e; at R0 = 1 m: "
+                "p %.2e alpha %.2e\n",
+                geometry, dp, da, dp_near, da_near);
+    EXPECT_LT(dp, 3e-3) << geometry;
+    EXPECT_LT(da, 3e-3) << geometry;
+    EXPECT_GT(dp_near, 10 * dp) << geometry << ": the comparison does not see the geometry at R0 = 1 m";
+  }
+}
+
+// A blast in a dusty gas on closed curvilinear domains: the gas mass and
+// each bin's mass are conserved to round-off by the area-weighted
+// divergence (the clip of negative bin mass, counted separately, stays 0).
+TEST(CurvilinearConservation, DustyBlastKeepsEveryPhaseMass) {
+  const std::string bins = "granular:\n  bins:\n    - {diameter: 10.0e-6, density: 2500.0, cv: 800.0}\n"
+                           "    - {diameter: 80.0e-6, density: 1300.0, cv: 1000.0}\n";
+  const std::string state = "initial:\n  state: {T: 300.0, p: 1.0e5, bins: [{alpha: 0.02}, {alpha: 0.1}]}\n"
+                            "  regions:\n    - {shape: sphere, center: [0.0%s], radius: 0.05, energy: 2.0e4}\n";
+  const std::string meshes[] = {
+      "mesh: {dim: 1, geometry: spherical, cells: [200], block_cells: [50], lower: [0.0], upper: [1.0]}\n"
+      "boundary: {x_lower: axis, x_upper: reflecting}\n",
+      "mesh: {dim: 1, geometry: cylindrical, cells: [200], block_cells: [50], lower: [0.0], upper: [1.0]}\n"
+      "boundary: {x_lower: axis, x_upper: reflecting}\n",
+      "mesh: {dim: 2, geometry: axisymmetric, cells: [40, 40], block_cells: [20, 20], lower: [0.0, 0.0], upper: [1.0, 1.0]}\n"
+      "boundary: {x_lower: axis, x_upper: reflecting, y_lower: reflecting, y_upper: reflecting}\n"};
+  for (const auto& mesh : meshes) {
+    char regions[400];
+    std::snprintf(regions, sizeof regions, state.c_str(), mesh.find("dim: 2") != std::string::npos ? ", 0.0" : "");
+    auto sim = gs::testing::make_simulation("problem: {t_end: 1.0}\n" + mesh + bins + regions);
+    const auto& v = sim.layout();
+    const auto start = sim.totals();
+    for (int n = 0; n < 300; ++n) sim.advance_with_retry(sim.stable_dt());
+    const auto end = sim.totals();
+    const int comps[3] = {v.gas_density(), v.bin_density(0), v.bin_density(1)};
+    for (int c : comps) {
+      const double change = std::fabs(end[c] - start[c]) / start[c];
+      std::printf("dusty blast %.40s... component %d: relative mass change %.2e after 300 steps\n", mesh.c_str(), c,
+                  change);
+      EXPECT_LT(change, 1e-12) << mesh << " component " << c;
+    }
+    EXPECT_EQ(sim.clipped_mass(), 0.0) << mesh;
+  }
+}
