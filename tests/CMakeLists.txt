@@ -38,6 +38,8 @@ add_test(NAME tools.lineout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_
 set_tests_properties(tools.lineout PROPERTIES LABELS system)
 add_test(NAME tools.xdmf_consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_xdmf.sh $<TARGET_FILE:grainshock>)
 set_tests_properties(tools.xdmf_consistency PROPERTIES LABELS system)
+add_test(NAME tools.fit_power_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_fit_power_law.sh)
+set_tests_properties(tools.fit_power_law PROPERTIES LABELS system)
 add_test(NAME tools.plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plots.sh $<TARGET_FILE:grainshock>)
 set_tests_properties(tools.plots PROPERTIES LABELS system)
 

@@ -546,6 +546,7 @@ RunConfig make_run_config(Deck& deck) {
   cfg.output.history_every = deck.integer("output.history_every");
   cfg.output.log_every = deck.integer("output.log_every");
   cfg.output.edge_alpha = deck.real("output.edge_alpha");
+  cfg.output.shock_alpha = deck.real("output.shock_alpha");
   check_output_name(deck, "problem.name", cfg.name);
   if (cfg.output.basename != cfg.name) check_output_name(deck, "output.basename", cfg.output.basename);
   check_output_dir(deck, cfg.output.dir);

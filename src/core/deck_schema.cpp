@@ -214,7 +214,12 @@ std::vector<KeySpec> build_schema() {
   s.real("output.dt", "0", 0, 1e300, "simulated time between field outputs [s] (0: first and last only)");
   s.integer("output.history_every", "10", 1, 1e9, "steps between rows of history.csv");
   s.integer("output.log_every", "100", 1, 1e9, "steps between log lines when not on a terminal");
-  s.real("output.edge_alpha", "5e-5", 0, 1, "volume fraction that marks a cloud edge (binN.x_min, binN.x_max)", true);
+  s.real("output.edge_alpha", "5e-5", 0, 1,
+         "volume fraction that marks a cloud edge (binN.x_min, binN.x_max; the total solids fraction for "
+         "contact_radius)", true);
+  s.real("output.shock_alpha", "0", 0, 1,
+         "total solids fraction that marks the granular shock front: history.csv gets granular_shock_radius "
+         "(largest x above it) and contact_radius (smallest x above output.edge_alpha); 0: neither");
   return std::move(s.keys);
 }
 

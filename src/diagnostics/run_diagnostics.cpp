@@ -7,14 +7,14 @@
 
 namespace grainshock {
 
-HistoryRow history_row(Simulation& sim, double edge_alpha) {
+HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
   sim.update_primitives();
   const VariableLayout& v = sim.layout();
   const BlockGrid& g = sim.grid();
-  const int n = v.num_conserved() + 3 * v.nbins;
+  const int n = v.num_conserved() + 3 * v.nbins + 2;
   std::vector<double> r(n, 0.0);
   Kokkos::parallel_reduce("diagnostics::mixture_totals", interior_cells(g),
-                          MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, g, sim.geometry(), v, edge_alpha, n}, r.data());
+                          MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, g, sim.geometry(), v, edge_alpha, shock_alpha, n}, r.data());
   const char* axes[3] = {"x", "y", "z"};
   HistoryRow row;
   double mass = r[v.gas_density()], energy = r[v.gas_energy()], momentum[3] = {0, 0, 0};
@@ -41,6 +41,11 @@ HistoryRow history_row(Simulation& sim, double edge_alpha) {
     row.names.insert(row.names.end(), {b + ".mass", b + ".u_mean", b + ".x_min", b + ".x_max"});
     row.values.insert(row.values.end(),
                       {m, m > 0 ? r[v.bin_momentum(l, 0)] / m : 0.0, seen ? xmin : nan, seen ? xmax : nan});
+  }
+  if (v.nbins > 0 && shock_alpha > 0) {
+    const int f = v.num_conserved() + 3 * v.nbins;
+    row.names.insert(row.names.end(), {"granular_shock_radius", "contact_radius"});
+    row.values.insert(row.values.end(), {r[f] > -1e299 ? r[f] : nan, r[f + 1] > -1e299 ? -r[f + 1] : nan});
   }
   if (v.nbins > 0) {
     row.names.push_back("solid.clipped_mass");

@@ -75,12 +75,12 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
 
   RunMetadata meta{deck.resolved_yaml(), version()};
   XdmfIndex xdmf(base + ".xdmf");
-  auto record = [&]() { return history_row(sim, oc.edge_alpha).values; };
-  const HistoryRow initial = history_row(sim, oc.edge_alpha);  // its names are the columns
+  auto record = [&]() { return history_row(sim, oc.edge_alpha, oc.shock_alpha).values; };
+  const HistoryRow initial = history_row(sim, oc.edge_alpha, oc.shock_alpha);  // its names are the columns
   const std::vector<std::string>& columns = initial.names;
   HistoryCsv history((std::filesystem::path(oc.dir) / "history.csv").string(), columns);
   write_file_durably((std::filesystem::path(oc.dir) / "history.columns.csv").string(),
-                     history_column_table(columns, cfg.grid.dim), "history column table");
+                     history_column_table(columns, measured_dimensions(cfg.grid)), "history column table");
   RunSummary summary;
   summary.output_dir = oc.dir;
   std::string last_written = "none";

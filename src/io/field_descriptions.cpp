@@ -59,6 +59,12 @@ Described describe_history_column(const std::string& name, int dim) {
       {"time", {"s", "simulated time"}},
       {"dt", {"s", "the step just taken (0 in the first row)"}},
       {"retried_steps", {"1", "steps retried with a smaller dt so far"}},
+      {"granular_shock_radius",
+       {"m", "largest x (the radius on curvilinear meshes) where the total solids fraction exceeds output.shock_alpha: "
+             "the granular shock front (nan: nowhere)"}},
+      {"contact_radius",
+       {"m", "smallest x (radius) where the total solids fraction exceeds output.edge_alpha: where the driving gas "
+             "meets the particles (nan: nowhere)"}},
   };
   static const std::map<std::string, Described> totals = {
       {"mass", {"kg", "total mass of gas and particles"}},

@@ -25,6 +25,7 @@ struct OutputConfig {
   long history_every = 10;
   long log_every = 100;
   double edge_alpha = 5e-5;  // volume fraction marking a cloud edge
+  double shock_alpha = 0;    // total solids fraction marking the granular shock front (0: not tracked)
 };
 
 // The granular model of a run; bins.n == 0 means gas only.

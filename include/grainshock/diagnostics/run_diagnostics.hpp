@@ -3,7 +3,12 @@
 // energy (gas total energy plus each bin's pseudo-thermal, internal and
 // kinetic energy), then per bin its mass, mass-weighted mean x-velocity
 // (binN.u_mean) and cloud edges along x where alpha exceeds a threshold
-// (binN.x_min, binN.x_max; NaN while the bin is nowhere above it).
+// (binN.x_min, binN.x_max; NaN while the bin is nowhere above it). With a
+// granular-shock threshold (output.shock_alpha > 0) also the granular shock
+// radius (the largest x, the radius on curvilinear meshes, where the total
+// solids fraction exceeds it: the front of the compacted region) and the
+// contact radius (the smallest x where the total exceeds output.edge_alpha:
+// where the driving gas first meets the particles, thesis Sec. 6.2.2).
 #include <Kokkos_Core.hpp>
 #include <string>
 #include <vector>
@@ -18,7 +23,8 @@ namespace grainshock {
 class Simulation;
 
 // One reduction: value[0..ncomp) sums of U*vol, then per bin its kinetic
-// energy sum, then per bin (-x_min, x_max) as maxima.
+// energy sum, then per bin (-x_min, x_max) as maxima, then the granular
+// shock x and -(contact x) as maxima.
 struct MixtureDiagnosticsKernel {
   using value_type = double[];
   using size_type = int;
@@ -26,11 +32,12 @@ struct MixtureDiagnosticsKernel {
   BlockGrid grid;
   BlockGeometry geom;
   VariableLayout vars;
-  double edge_alpha;
+  double edge_alpha, shock_alpha;
   int value_count;
 
   KOKKOS_INLINE_FUNCTION int kinetic(int l) const { return vars.num_conserved() + l; }
   KOKKOS_INLINE_FUNCTION int edge(int l) const { return vars.num_conserved() + vars.nbins + 2 * l; }
+  KOKKOS_INLINE_FUNCTION int front() const { return edge(vars.nbins); }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, value_type v) const {
     const double vol = geom.cell_volume(b, i);
@@ -38,6 +45,10 @@ struct MixtureDiagnosticsKernel {
     int bc[3];
     grid.block_coords(b, bc);
     const double x = grid.center(0, bc[0], i);
+    double alpha_total = 0;
+    for (int l = 0; l < vars.nbins; ++l) alpha_total += W(b, vars.prim_alpha(l), k, j, i);
+    if (vars.nbins > 0 && alpha_total > shock_alpha && x > v[front()]) v[front()] = x;
+    if (vars.nbins > 0 && alpha_total > edge_alpha && -x > v[front() + 1]) v[front() + 1] = -x;
     for (int l = 0; l < vars.nbins; ++l) {
       const double arho = U(b, vars.bin_density(l), k, j, i);
       if (arho > 0.0) {
@@ -72,6 +83,6 @@ struct HistoryRow {
   std::vector<double> values;
 };
 
-HistoryRow history_row(Simulation& sim, double edge_alpha);
+HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha = 0);
 
 }  // namespace grainshock

@@ -16,8 +16,9 @@ struct Described {
 // Throws std::invalid_argument for a name it does not know.
 Described describe_field(const std::string& name);
 
-// A history.csv column of a `dim`-dimensional run (totals are per unit
-// length or area of the inactive dimensions).
+// A history.csv column of a run whose cell volumes span `dim` dimensions
+// (mesh/geometry.hpp measured_dimensions: totals are per unit length or
+// area of the others).
 Described describe_history_column(const std::string& name, int dim);
 
 }  // namespace grainshock

@@ -49,6 +49,17 @@ KOKKOS_INLINE_FUNCTION double radial_shell_volume(GeometryKind g, double r0, dou
   }
 }
 
+// How many dimensions a cell volume spans: the mesh's own in Cartesian, 3
+// in spherical and r-z (full-angle volumes), 2 in 1D cylindrical (per unit
+// length). Totals over the mesh are per unit length or area of the rest.
+inline int measured_dimensions(const BlockGrid& g) {
+  switch (g.geometry) {
+    case GeometryKind::Cartesian: return g.dim;
+    case GeometryKind::Cylindrical: return 2;
+    default: return 3;
+  }
+}
+
 // Per block, along i (ghosts included): the area of the lower r-face of
 // local cell i (i = 0..extent, the last one the upper face of the last
 // cell), 1 / the radial volume of cell i, and the geometric source factor

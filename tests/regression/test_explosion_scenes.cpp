@@ -1,0 +1,80 @@
+// Regression tests of the explosion scenes of thesis Ch. 6 (decks in
+// inputs/), run in-process: what must hold on any adequate grid, and guards
+// pinned to this code's own measured output (said where).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "grainshock/core/config.hpp"
+#include "grainshock/core/deck.hpp"
+#include "grainshock/diagnostics/run_diagnostics.hpp"
+#include "grainshock/driver/simulation.hpp"
+#include "tests/support/run_helpers.hpp"
+
+namespace gs = grainshock;
+
+namespace {
+
+gs::Simulation load(const std::string& deck, const std::vector<std::string>& overrides) {
+  gs::Deck d = gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/" + deck, overrides);
+  return gs::Simulation(gs::make_run_config(d));
+}
+
+double column(const gs::HistoryRow& h, const std::string& name) {
+  for (size_t c = 0; c < h.names.size(); ++c)
+    if (h.names[c] == name) return h.values[c];
+  ADD_FAILURE() << "no history column " << name;
+  return std::nan("");
+}
+
+}  // namespace
+
+// Sec. 6.2: the granular shock forms ahead of the contact, both move out, and
+// R ~ t^n. The thesis' n -> 0.4; this code measures 0.366 over 1-9 ms at the
+// deck's 400 cells (0.37 over 0.5-3 ms here): a regression guard of +-10 %
+// around the measured value, not a verification.
+TEST(ExplosionScenes, SphericalGranularBlastFormsAGranularShock) {
+  auto sim = load("granular_blast_1d_spherical.yaml", {});
+  const double shock_alpha = sim.config().output.shock_alpha, edge = sim.config().output.edge_alpha;
+  std::vector<double> t, R;
+  double contact = 0;
+  for (double target : {5e-4, 1e-3, 2e-3, 3e-3}) {
+    gs::testing::run_to(sim, target);
+    const auto h = gs::history_row(sim, edge, shock_alpha);
+    const double r = column(h, "granular_shock_radius");
+    contact = column(h, "contact_radius");
+    std::printf("granular blast t = %.1f ms: granular shock %.4f m, contact %.4f m, retried steps %.0f\n",
+                target * 1e3, r, contact, column(h, "retried_steps"));
+    EXPECT_GT(r, contact);
+    EXPECT_GT(contact, 0.02366);  // the contact has left the charge's surface
+    t.push_back(target);
+    R.push_back(r);
+    EXPECT_EQ(column(h, "solid.clipped_mass"), 0.0);
+  }
+  const double n = std::log(R.back() / R.front()) / std::log(t.back() / t.front());
+  std::printf("granular blast exponent over 0.5-3 ms: %.4f\n", n);
+  EXPECT_NEAR(n, 0.37, 0.037);
+}
+
+// The spherical twin of the blast tube: the 1.1e8 pressure ratio expands
+// through the axis and the hoop term with density and pressure positive
+// (the run's admissibility check throws otherwise), and the outgoing shock
+// weakens faster than the planar one, as spherical divergence must.
+TEST(ExplosionScenes, SphericalBlastStaysPositiveAndWeakensFasterThanPlanar) {
+  auto sphere = load("blast_sphere_1d.yaml", {});
+  auto tube = load("blast_tube_1d.yaml", {});
+  gs::testing::run_to(sphere, sphere.config().t_end);
+  gs::testing::run_to(tube, tube.config().t_end);
+  auto peak_pressure = [](gs::Simulation& s) {
+    const auto snap = gs::take_snapshot(s);
+    double p = 0;
+    for (double v : snap.values[gs::testing::field_index(snap, "gas.p")]) p = std::max(p, v);
+    return p;
+  };
+  const double ps = peak_pressure(sphere), pt = peak_pressure(tube);
+  std::printf("blast at t = 0.2 ms: peak pressure spherical %.3e Pa, planar %.3e Pa\n", ps, pt);
+  EXPECT_LT(ps, 0.1 * pt);
+}
