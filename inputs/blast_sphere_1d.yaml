@@ -18,6 +18,10 @@ mesh:
 boundary:
   x_lower: axis
   x_upper: outflow
+numerics:
+  # The hoop term 2 p/r of the first cells limits positivity where the charge
+  # spans only a cell or two (coarse overrides); 0.8 fails at 16 cells.
+  cfl: 0.4
 gas:
   gamma: 1.2
   molecular_weight: 0.039948
