@@ -27,12 +27,19 @@ std::string number(double v) {
   return buf;
 }
 
-// Cell centres x_i = lower + (i + 1/2) dx with lo <= x_i < hi (the rule of
-// Region::contains), of `n` along one axis.
-long long centres_in(double lo, double hi, double lower, double dx, long long n) {
-  const double first = std::ceil((lo - lower) / dx - 0.5), past = std::ceil((hi - lower) / dx - 0.5);
-  const double a = std::max(first, 0.0), b = std::min(past, static_cast<double>(n));
-  return b > a ? static_cast<long long>(b - a) : 0;
+// Index range [first, past) of the cell centres x_i = lower + (i + 1/2) dx
+// along d with lo <= x_i < hi (the rule of Region::contains).
+void centre_range(double lo, double hi, const BlockGrid& g, int d, long long& first, long long& past) {
+  const double n = static_cast<double>(g.total_cells(d));
+  first = static_cast<long long>(std::min(std::max(std::ceil((lo - g.lower[d]) / g.dx[d] - 0.5), 0.0), n));
+  past = static_cast<long long>(std::min(std::max(std::ceil((hi - g.lower[d]) / g.dx[d] - 0.5), 0.0), n));
+  if (past < first) past = first;
+}
+
+long long centres_in(double lo, double hi, const BlockGrid& g, int d) {
+  long long first, past;
+  centre_range(lo, hi, g, d, first, past);
+  return past - first;
 }
 
 // Volume of the cells of the mesh whose centre the region contains, with the
@@ -50,11 +57,11 @@ long long cells_painted(const Region& r, const BlockGrid& g) {
     case RegionShape::HalfSpace:
       for (int d = 0; d < g.dim; ++d)
         count *= d != r.axis ? g.total_cells(d)
-                 : r.below   ? centres_in(-1e300, r.position, g.lower[d], g.dx[d], g.total_cells(d))
-                             : centres_in(r.position, 1e300, g.lower[d], g.dx[d], g.total_cells(d));
+                 : r.below   ? centres_in(-1e300, r.position, g, d)
+                             : centres_in(r.position, 1e300, g, d);
       return count;
     case RegionShape::Box:
-      for (int d = 0; d < g.dim; ++d) count *= centres_in(r.lower[d], r.upper[d], g.lower[d], g.dx[d], g.total_cells(d));
+      for (int d = 0; d < g.dim; ++d) count *= centres_in(r.lower[d], r.upper[d], g, d);
       return count;
     case RegionShape::Sphere: {
       // The lattice of centres nearest the sphere's centre, axis by axis,
@@ -71,13 +78,6 @@ long long cells_painted(const Region& r, const BlockGrid& g) {
     case RegionShape::Cylinder: return painted_cells(r, g).count;
   }
   return 0;
-}
-
-// Index range [first, past) of the cell centres with lo <= x < hi along d.
-void centre_range(double lo, double hi, const BlockGrid& g, int d, long long& first, long long& past) {
-  const double n = static_cast<double>(g.total_cells(d));
-  first = static_cast<long long>(std::min(std::max(std::ceil((lo - g.lower[d]) / g.dx[d] - 0.5), 0.0), n));
-  past = static_cast<long long>(std::min(std::max(std::ceil((hi - g.lower[d]) / g.dx[d] - 0.5), 0.0), n));
 }
 
 PaintedCells painted_cells(const Region& r, const BlockGrid& g) {
@@ -100,8 +100,7 @@ PaintedCells painted_cells(const Region& r, const BlockGrid& g) {
     }
   }
   long long first[3] = {0, 0, 0}, past[3] = {1, 1, 1};
-  for (int d = 0; d < g.dim; ++d) centre_range(lo[d], std::nextafter(hi[d], 1e308), g, d, first[d], past[d]);
-  auto face = [&](long long i) { return std::fabs(g.lower[0] + static_cast<double>(i) * g.dx[0]); };
+  for (int d = 0; d < g.dim; ++d) centre_range(lo[d], hi[d], g, d, first[d], past[d]);
   double transverse = 1;
   for (int d = 1; d < g.dim; ++d) transverse *= g.dx[d];
   PaintedCells p;
@@ -113,7 +112,7 @@ PaintedCells painted_cells(const Region& r, const BlockGrid& g) {
         for (int d = 0; d < 3; ++d) x[d] = d < g.dim ? g.lower[d] + (static_cast<double>(idx[d]) + 0.5) * g.dx[d] : 0;
         if (!r.contains(x, g.dim)) continue;
         ++p.count;
-        p.volume += radial_shell_volume(g.geometry, face(i), face(i + 1)) * transverse;
+        p.volume += radial_cell_volume(g, i) * transverse;
       }
   return p;
 }
@@ -224,9 +223,8 @@ void read_granular(const Deck& deck, RunConfig& cfg) {
 }
 
 GeometryKind geometry_kind(const std::string& s) {
-  if (s == "cylindrical") return GeometryKind::Cylindrical;
-  if (s == "spherical") return GeometryKind::Spherical;
-  if (s == "axisymmetric") return GeometryKind::Axisymmetric;
+  for (auto g : {GeometryKind::Cylindrical, GeometryKind::Spherical, GeometryKind::Axisymmetric})
+    if (s == geometry_name(g)) return g;
   return GeometryKind::Cartesian;
 }
 
@@ -291,14 +289,13 @@ void check_geometry(const Deck& deck, const RunConfig& cfg) {
   if (is_curvilinear(g.geometry) && !(g.lower[0] >= 0.0))
     deck.fail("mesh.lower", "expected mesh.lower[0] >= 0 (x is the radius in " + name + " geometry), got " +
                                 number(g.lower[0]));
-  for (int s = 0; s < 2; ++s) {
-    const std::string key = s ? "boundary.x_upper" : "boundary.x_lower";
-    if (deck.string(key) == "axis" && (s == 1 || !is_curvilinear(g.geometry) || g.lower[0] != 0.0))
-      deck.fail(key, "'axis' is the face r = 0 of a curvilinear mesh (mesh.geometry cylindrical, spherical or "
-                     "axisymmetric with mesh.lower[0] = 0); expected outflow, reflecting, inflow or periodic here");
-  }
-  if (!is_curvilinear(g.geometry)) return;
   const std::string xlo = deck.string("boundary.x_lower");
+  const char* const axis_message =
+      "'axis' is the face r = 0 of a curvilinear mesh (mesh.geometry cylindrical, spherical or axisymmetric with "
+      "mesh.lower[0] = 0); expected outflow, reflecting, inflow or periodic here";
+  if (deck.string("boundary.x_upper") == "axis") deck.fail("boundary.x_upper", axis_message);
+  if (xlo == "axis" && (!is_curvilinear(g.geometry) || g.lower[0] != 0.0)) deck.fail("boundary.x_lower", axis_message);
+  if (!is_curvilinear(g.geometry)) return;
   if (g.lower[0] == 0.0 && xlo != "axis" && xlo != "reflecting")
     deck.fail("boundary.x_lower", "expected axis (the face r = 0 of a " + name + " mesh is the axis), got " + xlo);
   if (cfg.boundary.kind[0][0] == BoundaryKind::Periodic)

@@ -1,5 +1,7 @@
 #include "grainshock/io/hdf5_writer.hpp"
 
+#include "grainshock/mesh/geometry.hpp"
+
 #include <hdf5.h>
 
 #include <cstdio>
@@ -175,8 +177,7 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
     write_string_dataset(file.id, "deck", meta.deck_yaml, {"", "the resolved deck of the run (YAML)"}, path);
     if (meta.deck_yaml.size() < kMaxAttributeBytes) write_string_attribute(file.id, "deck", meta.deck_yaml, path);
     write_string_attribute(file.id, "version", meta.version, path);
-    static const char* geometry_names[4] = {"cartesian", "cylindrical", "spherical", "axisymmetric"};
-    write_string_attribute(file.id, "geometry", geometry_names[static_cast<int>(snap.grid.geometry)], path);
+    write_string_attribute(file.id, "geometry", geometry_name(snap.grid.geometry), path);
     write_blocks(file.id, g, path);
     H5Handle fields{make_group(file.id, "fields"), H5Gclose};
     if (fields.id < 0) throw RunError("HDF5: cannot create /fields in " + path);

@@ -18,14 +18,13 @@ BlockGeometry make_block_geometry(const BlockGrid& g) {
   auto hoop = Kokkos::create_mirror_view(geo.hoop_factor);
   // Ghost cells across the axis (r < 0) mirror the cells they copy, so
   // their areas and volumes stay positive; no interior term reads them.
-  auto face_r = [&](int bx, int i) { return std::fabs(g.lower[0] + (g.global_index(0, bx, i)) * g.dx[0]); };
+  auto face_r = [&](int bx, int i) { return std::fabs(g.lower[0] + g.global_index(0, bx, i) * g.dx[0]); };
   for (int b = 0; b < nb; ++b) {
     int bc[3];
     g.block_coords(b, bc);
     for (int i = 0; i <= n; ++i) area(b, i) = radial_face_area(g.geometry, face_r(bc[0], i));
     for (int i = 0; i < n; ++i) {
-      const double ra = face_r(bc[0], i), rb = face_r(bc[0], i + 1);
-      vol(b, i) = radial_shell_volume(g.geometry, std::fmin(ra, rb), std::fmax(ra, rb));
+      vol(b, i) = radial_cell_volume(g, g.global_index(0, bc[0], i));
       inv(b, i) = 1.0 / vol(b, i);
       hoop(b, i) = (area(b, i + 1) - area(b, i)) * inv(b, i);
     }

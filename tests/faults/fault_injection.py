@@ -46,7 +46,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
 try:
-    from run_checks import child_environment, first_line, read_snapshot, signal_name
+    from run_checks import FailureKeeper, child_environment, first_line, read_snapshot, signal_name
 except ImportError:
     sys.exit("fault_injection: needs h5py and numpy (apt-get install python3-h5py), or run it through tools/gs_python")
 
@@ -230,7 +230,7 @@ class Report:
 
     def __init__(self, binary, keep_dir):
         self.binary = binary
-        self.keep_dir = Path(keep_dir) if keep_dir else None
+        self.keeper = FailureKeeper(keep_dir, "grainshock-faults-failures-")
         self.passed = self.failed = self.skipped = 0
 
     def record(self, case, problems):
@@ -240,7 +240,7 @@ class Report:
             shutil.rmtree(case.folder)
             return
         self.failed += 1
-        kept = self.keep(case.folder)
+        kept = self.keeper.keep(case.folder)
         how = f" ({case.how})" if case.how else ""
         print(f"FAIL {case.name}: {'; '.join(problems)} | reproduce{how}: cd {shlex.quote(str(kept))} && "
               f"{shlex.join(case.command(self.binary))}", flush=True)
@@ -248,15 +248,6 @@ class Report:
     def skip(self, reason):
         self.skipped += 1
         print(f"SKIP: {reason}", flush=True)
-
-    def keep(self, folder):
-        if self.keep_dir is None:
-            self.keep_dir = Path(tempfile.mkdtemp(prefix="grainshock-faults-failures-"))
-        self.keep_dir.mkdir(parents=True, exist_ok=True)
-        target = self.keep_dir / folder.name
-        shutil.rmtree(target, ignore_errors=True)
-        shutil.move(str(folder), str(target))
-        return target
 
 
 # ---- a. SIGKILL ----
@@ -461,7 +452,7 @@ def main():
     print(f"faults: wall time {time.monotonic() - began:.1f} s, seed {args.seed}"
           + (f", {report.skipped} skipped" if report.skipped else ""))
     if report.failed:
-        print(f"faults: reproducers kept in {report.keep_dir}")
+        print(f"faults: reproducers kept in {report.keeper.keep_dir}")
     print(f"faults: {report.passed} passed, {report.failed} failed")
     return 1 if report.failed else 0
 

@@ -41,7 +41,7 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
 try:
-    from run_checks import child_environment, first_line, read_snapshot, signal_name
+    from run_checks import FailureKeeper, child_environment, first_line, read_snapshot, signal_name
 except ImportError:
     sys.exit("deck_fuzzer: needs h5py and numpy (apt-get install python3-h5py), or run it through tools/gs_python")
 
@@ -531,22 +531,6 @@ def evaluate(variant, binary, work_root):
     return problems
 
 
-class FailureKeeper:
-    """Moves failing variants' folders to the keep directory, made on the first failure."""
-
-    def __init__(self, keep_dir):
-        self.keep_dir = Path(keep_dir) if keep_dir else None
-
-    def keep(self, folder):
-        if self.keep_dir is None:
-            self.keep_dir = Path(tempfile.mkdtemp(prefix="grainshock-fuzz-failures-"))
-        self.keep_dir.mkdir(parents=True, exist_ok=True)
-        target = self.keep_dir / folder.name
-        shutil.rmtree(target, ignore_errors=True)
-        shutil.move(str(folder), str(target))
-        return target
-
-
 def failure_line(variant, problems, kept, binary):
     step = problems[0][0]
     cmd = [str(binary), "deck.yaml"] + variant.args() + (["--check"] if step == "check" else [])
@@ -591,7 +575,7 @@ def main():
     exit_on_sigterm()
     variants = make_variants(load_bases(args.inputs), args.count, args.seed)
     print(f"fuzz: seed {args.seed}, {len(variants)} variants ({args.count} mutated), {args.jobs} jobs", flush=True)
-    keeper = FailureKeeper(args.keep_dir)
+    keeper = FailureKeeper(args.keep_dir, "grainshock-fuzz-failures-")
     work_root = Path(tempfile.mkdtemp(prefix="grainshock-fuzz-"))
     passed = failed = 0
     start = time.monotonic()

@@ -71,7 +71,7 @@ TEST(ExplosionScenes, SphericalBlastStaysPositiveAndWeakensFasterThanPlanar) {
   auto peak_pressure = [](gs::Simulation& s) {
     const auto snap = gs::take_snapshot(s);
     double p = 0;
-    for (double v : snap.values[gs::testing::field_index(snap, "gas.p")]) p = std::max(p, v);
+    for (double v : gs::testing::field_values(snap, "gas.p")) p = std::max(p, v);
     return p;
   };
   const double ps = peak_pressure(sphere), pt = peak_pressure(tube);

@@ -2,7 +2,10 @@
 of the binary, in one place: a snapshot that must open with finite fields,
 and the few helpers both use to run and describe a child process."""
 import os
+import shutil
 import signal
+import tempfile
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -43,3 +46,20 @@ def signal_name(number):
 def first_line(text):
     lines = text.strip().splitlines()
     return lines[0][:200] if lines else ""
+
+
+class FailureKeeper:
+    """Moves failing cases' folders to the keep directory (made on the first failure, named PREFIX...)."""
+
+    def __init__(self, keep_dir, prefix):
+        self.keep_dir = Path(keep_dir) if keep_dir else None
+        self.prefix = prefix
+
+    def keep(self, folder):
+        if self.keep_dir is None:
+            self.keep_dir = Path(tempfile.mkdtemp(prefix=self.prefix))
+        self.keep_dir.mkdir(parents=True, exist_ok=True)
+        target = self.keep_dir / folder.name
+        shutil.rmtree(target, ignore_errors=True)
+        shutil.move(str(folder), str(target))
+        return target

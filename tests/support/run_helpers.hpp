@@ -1,6 +1,7 @@
 #pragma once
 // Runs a deck given as text in-process (no files), for verification tests.
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,13 @@ inline int field_index(const Snapshot& s, const std::string& name) {
   for (size_t f = 0; f < s.names.size(); ++f)
     if (s.names[f] == name) return static_cast<int>(f);
   return -1;
+}
+
+// The values of one snapshot field; throws where the snapshot has no such field.
+inline const std::vector<double>& field_values(const Snapshot& s, const std::string& name) {
+  const int f = field_index(s, name);
+  if (f < 0) throw std::runtime_error("no snapshot field " + name);
+  return s.values[f];
 }
 
 // Cell-centre coordinate along d of flat interior index o of a snapshot.

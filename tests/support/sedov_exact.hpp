@@ -56,11 +56,6 @@ class SedovExact {
   double radius(double E, double rho0, double t) const { return beta_ * std::pow(E * t * t / rho0, 1.0 / (nu_ + 2.0)); }
   // Density at radius r when the shock is at R (rho0 outside).
   double density(double rho0, double r, double R) const { return rho0 * (r >= R ? 1.0 : interp(G_, r / R)); }
-  // Pressure right behind the shock, for energy E at time t.
-  double shock_pressure(double E, double rho0, double t) const {
-    const double R = radius(E, rho0, t), D = 2.0 / (nu_ + 2.0) * R / t;
-    return rho0 * D * D * 2.0 / (gamma_ + 1.0);
-  }
 
  private:
   void rhs(double xi, const double y[3], double dy[3]) const {

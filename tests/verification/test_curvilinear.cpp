@@ -21,11 +21,7 @@ namespace gs = grainshock;
 
 namespace {
 
-const std::vector<double>& field(const gs::Snapshot& s, const std::string& name) {
-  const int f = gs::testing::field_index(s, name);
-  if (f < 0) throw std::runtime_error("no snapshot field " + name);
-  return s.values[f];
-}
+using gs::testing::field_values;
 
 struct GeometryCase {
   const char* label;
@@ -69,13 +65,13 @@ struct Deviation {
 Deviation deviation(gs::Simulation& sim, double v0) {
   const auto s = gs::take_snapshot(sim);
   Deviation e;
-  const auto& p = field(s, "gas.p");
+  const auto& p = field_values(s, "gas.p");
   const auto [lo, hi] = std::minmax_element(p.begin(), p.end());
   e.p = (*hi - *lo) / *lo;
   const double c = 347.0;  // sound speed of the 300 K air of the decks: the velocity scale
   auto check = [&](const std::string& name, double expected, const std::vector<double>* weight) {
     if (gs::testing::field_index(s, name) < 0) return;
-    const auto& u = field(s, name);
+    const auto& u = field_values(s, name);
     const double peak = weight ? *std::max_element(weight->begin(), weight->end()) : 1.0;
     for (size_t o = 0; o < u.size(); ++o)
       e.u = std::max(e.u, (weight ? (*weight)[o] / peak : 1.0) * std::fabs(u[o] - expected) / c);
@@ -88,7 +84,7 @@ Deviation deviation(gs::Simulation& sim, double v0) {
   // round-off of fluxes divided by a vanishing alpha.
   for (int l = 0; l < sim.layout().nbins; ++l) {
     const std::string b = "bin" + std::to_string(l + 1);
-    const auto& alpha = field(s, b + ".alpha");
+    const auto& alpha = field_values(s, b + ".alpha");
     check(b + ".u", 0.0, &alpha);
     check(b + ".v", v0, &alpha);
   }
@@ -241,7 +237,7 @@ double half_pressure_radius(const std::vector<std::pair<double, double>>& ray) {
 // Rays of (radius, value) of a field: 1D: the mesh; r-z: along the axis (the
 // first column), the midplane (the first row) and the diagonal cells i = j.
 std::vector<std::vector<std::pair<double, double>>> rays(const gs::Snapshot& s, const std::string& name) {
-  const auto& v = field(s, name);
+  const auto& v = field_values(s, name);
   const gs::BlockGrid& g = s.grid;
   std::vector<std::vector<std::pair<double, double>>> out(g.dim == 1 ? 1 : 3);
   for (size_t o = 0; o < v.size(); ++o) {
@@ -273,9 +269,10 @@ BlastResult run_blast(const BlastCase& c, int n) {
   auto sim = gs::testing::make_simulation(blast_deck(c, n));
   const auto start = sim.totals();
   BlastResult res;
+  gs::Snapshot s;
   for (double f : {0.25, 0.5, 0.75, 1.0}) {
     gs::testing::run_to(sim, f * t_end);
-    const auto s = gs::take_snapshot(sim);
+    s = gs::take_snapshot(sim);
     const auto p_rays = rays(s, "gas.p");
     double mean = 0;
     res.ray_radii.clear();
@@ -292,7 +289,6 @@ BlastResult run_blast(const BlastCase& c, int n) {
   // anomaly of Godunov schemes, a density dip where the flow turns).
   // Bound: the L1 difference, summed in cells, of a jump of the exact
   // height smeared or displaced by 3 cells.
-  const auto s = gs::take_snapshot(sim);
   double diff = 0, norm = 0;
   const auto rho_rays = rays(s, "gas.rho");
   for (const auto& [r, rho] : rho_rays[rho_rays.size() > 1 ? 1 : 0]) {
@@ -350,8 +346,9 @@ void check_blast(const BlastCase& c, int n_coarse) {
   // directions, so each direction diffuses more per unit time) and its
   // error falls more slowly on these grids (0.30 -> 0.26 measured, gamma
   // 1.4); it is held to the smeared-jump bound only.
-  if (c.geometry != gs::GeometryKind::Axisymmetric)
+  if (c.geometry != gs::GeometryKind::Axisymmetric) {
     EXPECT_LT(fine.density_error, 0.8 * coarse.density_error) << c.label << ": density profile does not converge";
+  }
 }
 
 }  // namespace

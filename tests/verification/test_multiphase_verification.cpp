@@ -40,11 +40,7 @@ double history_value(const gs::HistoryRow& row, const std::string& name) {
   return 0;
 }
 
-const std::vector<double>& field(const gs::Snapshot& s, const std::string& name) {
-  const int f = gs::testing::field_index(s, name);
-  if (f < 0) throw std::runtime_error("no snapshot field " + name);
-  return s.values[f];
-}
+using gs::testing::field_values;
 
 std::string bin_name(int l) { return "bin" + std::to_string(l + 1); }
 
@@ -66,14 +62,14 @@ EquilibriumDeviation equilibrium_deviation(gs::Simulation& sim, double p0, const
   double speed = 0;
   for (int d = 0; d < dim; ++d) speed = std::max(speed, std::fabs(u0[d]));
   EquilibriumDeviation e;
-  const auto& p = field(s, "gas.p");
-  const auto& T = field(s, "gas.T");
+  const auto& p = field_values(s, "gas.p");
+  const auto& T = field_values(s, "gas.T");
   for (size_t o = 0; o < p.size(); ++o) {
     e.p = std::max(e.p, std::fabs(p[o] - p0) / p0);
     e.T_gas = std::max(e.T_gas, std::fabs(T[o] - T0) / T0);
   }
   for (int d = 0; d < dim; ++d) {
-    const auto& u = field(s, gv[d]);
+    const auto& u = field_values(s, gv[d]);
     for (size_t o = 0; o < u.size(); ++o) e.u_gas = std::max(e.u_gas, std::fabs(u[o] - u0[d]) / speed);
   }
   // Bins: alpha-weighted, alpha |u - u0| / (alpha_peak |u0|), i.e. the
@@ -81,10 +77,10 @@ EquilibriumDeviation equilibrium_deviation(gs::Simulation& sim, double p0, const
   // relative velocity error where alpha > 1e-6 is kept for the printout.
   const int nbins = sim.layout().nbins;
   for (int l = 0; l < nbins; ++l) {
-    const auto& a = field(s, bin_name(l) + ".alpha");
+    const auto& a = field_values(s, bin_name(l) + ".alpha");
     const double a_peak = *std::max_element(a.begin(), a.end());
     for (int d = 0; d < dim; ++d) {
-      const auto& u = field(s, bin_name(l) + bv[d]);
+      const auto& u = field_values(s, bin_name(l) + bv[d]);
       for (size_t o = 0; o < u.size(); ++o) {
         if (!(a[o] > 1e-12)) continue;
         const double dev = std::fabs(u[o] - u0[d]) / speed;
@@ -280,9 +276,9 @@ double granular_kinetic_energy(gs::Simulation& sim) {
   double ke = 0;
   for (int l = 0; l < sim.layout().nbins; ++l) {
     const double rho = sim.config().granular.bins.mat[l].density;
-    const auto& a = field(s, bin_name(l) + ".alpha");
+    const auto& a = field_values(s, bin_name(l) + ".alpha");
     for (int d = 0; d < g.dim; ++d) {
-      const auto& u = field(s, bin_name(l) + bv[d]);
+      const auto& u = field_values(s, bin_name(l) + bv[d]);
       for (size_t o = 0; o < a.size(); ++o) ke += 0.5 * a[o] * rho * u[o] * u[o] * vol;
     }
   }
@@ -433,7 +429,7 @@ TEST(MultiphaseConservation, LargeSizeRatioEnergyDriftStaysBounded) {
   gs::testing::run_to(sim, 5e-4, [&](gs::Simulation& s) {
     if (s.step() % 20) return;
     const auto snap = gs::take_snapshot(s);
-    for (double x : field(snap, "bin2.theta")) theta_max = std::max(theta_max, x);
+    for (double x : field_values(snap, "bin2.theta")) theta_max = std::max(theta_max, x);
   });
   const double drift = (history_value(gs::history_row(sim, 5e-5), "energy") - e0) / e0;
   std::printf("5 um + 400 um bins, 800 cells, t = 0.5 ms: energy drift %+.3e, max Theta_2 %.3e m^2/s^2\n", drift,
@@ -471,7 +467,7 @@ TEST(MultiphaseConservation, SourceStepConservesEnergyToRoundOff) {
   const auto h1 = gs::history_row(sim, 5e-5);
   const double u_gas = [&] {
     const auto snap = gs::take_snapshot(sim);
-    return field(snap, "gas.u")[0];
+    return field_values(snap, "gas.u")[0];
   }();
   std::printf("uniform state, sources only, 200 steps (t = %.3e s): bin1 slip %.3f -> %.3f m/s, max rel drift "
               "energy %.2e, momentum %.2e\n",
@@ -555,7 +551,7 @@ DustyEquilibrium dusty_equilibrium(double p1, double T1, double U, double R, dou
 
 // Mean of a field over cells with x in [x0, x1].
 double window_mean(const gs::Snapshot& s, const std::string& name, double x0, double x1) {
-  const auto& v = field(s, name);
+  const auto& v = field_values(s, name);
   double sum = 0;
   int n = 0;
   for (size_t o = 0; o < v.size(); ++o) {
@@ -567,7 +563,7 @@ double window_mean(const gs::Snapshot& s, const std::string& name, double x0, do
 
 // Largest x where field > level (the front of a right-running wave).
 double front_position(const gs::Snapshot& s, const std::string& name, double level) {
-  const auto& v = field(s, name);
+  const auto& v = field_values(s, name);
   double x_front = -1e300;
   for (size_t o = 0; o < v.size(); ++o)
     if (v[o] > level) x_front = std::max(x_front, gs::testing::snapshot_center(s, o, 0));
@@ -671,7 +667,7 @@ namespace {
 // x where field first drops below `level` scanning from x_lower (linear
 // interpolation between the two cells): the front of a compacted region.
 double crossing_from_left(const gs::Snapshot& s, const std::string& name, double level) {
-  const auto& v = field(s, name);
+  const auto& v = field_values(s, name);
   std::vector<std::pair<double, double>> xv;
   for (size_t o = 0; o < v.size(); ++o) xv.push_back({gs::testing::snapshot_center(s, o, 0), v[o]});
   std::sort(xv.begin(), xv.end());
@@ -707,8 +703,8 @@ GranularShockResult granular_shock_run(const std::vector<std::string>& overrides
   GranularShockResult r{};
   auto watch = [&](gs::Simulation& s) {
     if (s.step() % 50) return;
-    const auto snap = gs::take_snapshot(s);  // named: field() returns a reference into it
-    for (double t : field(snap, "bin1.theta")) r.theta_max = std::max(r.theta_max, t);
+    const auto snap = gs::take_snapshot(s);  // named: field_values() returns a reference into it
+    for (double t : field_values(snap, "bin1.theta")) r.theta_max = std::max(r.theta_max, t);
   };
   gs::testing::run_to(sim, 1.0e-2, watch);
   const auto s1 = gs::take_snapshot(sim);
@@ -721,7 +717,7 @@ GranularShockResult granular_shock_run(const std::vector<std::string>& overrides
   r.alpha2 = window_mean(s2, "bin1.alpha", w0, w1);
   r.pf_mean = window_mean(s2, "bin1.p_fric", w0, w1);
   r.u2 = window_mean(s2, "bin1.u", w0, w1);
-  const auto& a = field(s2, "bin1.alpha");
+  const auto& a = field_values(s2, "bin1.alpha");
   for (size_t o = 0; o < a.size(); ++o) {
     const double x = gs::testing::snapshot_center(s2, o, 0);
     if (x >= w0 && x <= w1) r.noise = std::max(r.noise, std::fabs(a[o] - r.alpha2));

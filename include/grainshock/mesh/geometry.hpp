@@ -49,6 +49,20 @@ KOKKOS_INLINE_FUNCTION double radial_shell_volume(GeometryKind g, double r0, dou
   }
 }
 
+// Radial volume of the cell with global index `i` along x (cells across
+// the axis, r < 0, mirror the cells they copy, so it stays positive).
+inline double radial_cell_volume(const BlockGrid& g, long long i) {
+  const double ra = g.lower[0] + static_cast<double>(i) * g.dx[0], rb = ra + g.dx[0];
+  const double a = ra < 0 ? -ra : ra, b = rb < 0 ? -rb : rb;
+  return radial_shell_volume(g.geometry, a < b ? a : b, a < b ? b : a);
+}
+
+// The deck's and the output's name of each geometry, indexed by GeometryKind.
+inline const char* geometry_name(GeometryKind g) {
+  static const char* const names[4] = {"cartesian", "cylindrical", "spherical", "axisymmetric"};
+  return names[static_cast<int>(g)];
+}
+
 // How many dimensions a cell volume spans: the mesh's own in Cartesian, 3
 // in spherical and r-z (full-angle volumes), 2 in 1D cylindrical (per unit
 // length). Totals over the mesh are per unit length or area of the rest.
