@@ -34,6 +34,11 @@ if(system_sources)
   target_link_libraries(system_tests PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_C)
 endif()
 
+# The suite runs one OpenMP thread per test (scripts/run_tests.sh); the
+# reductions' joins and the threaded kernels run here on two.
+add_test(NAME threads.two_thread_reductions COMMAND verification_tests
+         --gtest_filter=MultiphaseConservation.*:CurvilinearConservation.*:SedovBlast.Cylindrical*)
+set_tests_properties(threads.two_thread_reductions PROPERTIES LABELS verification ENVIRONMENT OMP_NUM_THREADS=2)
 add_test(NAME tools.lineout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_lineout.sh)
 set_tests_properties(tools.lineout PROPERTIES LABELS system)
 add_test(NAME tools.xdmf_consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_xdmf.sh $<TARGET_FILE:grainshock>)
