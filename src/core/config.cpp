@@ -371,8 +371,33 @@ double pocket_radius(const Deck& deck, const YAML::Node& n, const std::string& p
                    "cylindrical, 2D planar, 3D, or r-z with the centre on the axis (center[0] = 0)");
 }
 
+// initial.hydrostatic: on by default under gravity, refused without it.
+void read_hydrostatic(const Deck& deck, RunConfig& cfg) {
+  HydrostaticGas& h = cfg.initial.hydrostatic;
+  const bool gravity = cfg.granular.gravity_on;
+  h.on = deck.has("initial.hydrostatic") ? deck.boolean("initial.hydrostatic") : gravity;
+  if (h.on && !gravity)
+    deck.fail("initial.hydrostatic", "expected false: a hydrostatic gas needs granular.terms.gravity true");
+  for (int d = 0; d < 3; ++d) {
+    h.g[d] = cfg.granular.gravity[d];
+    h.reference[d] = d < cfg.grid.dim ? cfg.grid.lower[d] : 0.0;
+  }
+  for (int d = 0; h.on && d < cfg.grid.dim; ++d)
+    if (h.g[d] != 0.0 && cfg.boundary.kind[d][0] == BoundaryKind::Periodic)
+      deck.fail("initial.hydrostatic", std::string("expected false: the mesh is periodic along ") + "xyz"[d] +
+                                           ", where gravity acts, and a hydrostatic gas cannot be");
+  if (deck.has("initial.hydrostatic_reference")) {
+    if (!h.on) deck.fail("initial.hydrostatic_reference", "has no effect: initial.hydrostatic is false");
+    const auto ref = deck.reals("initial.hydrostatic_reference");
+    if (static_cast<int>(ref.size()) != cfg.grid.dim)
+      deck.fail("initial.hydrostatic_reference", "expected " + std::to_string(cfg.grid.dim) + " entries (mesh.dim)");
+    for (int d = 0; d < cfg.grid.dim; ++d) h.reference[d] = ref[d];
+  }
+}
+
 void read_initial(const Deck& deck, RunConfig& cfg) {
   cfg.initial.background = mixture_state_from_node(deck, deck.node("initial.state"), "initial.state", cfg);
+  read_hydrostatic(deck, cfg);
   if (deck.has("initial.shock")) {
     Region shock;
     shock.shape = RegionShape::HalfSpace;
@@ -520,10 +545,9 @@ RunConfig make_run_config(Deck& deck) {
   cfg.muscl.limiter = lim == "minmod" ? Limiter::Minmod : lim == "van_albada" ? Limiter::VanAlbada : Limiter::None;
   cfg.muscl.kappa = deck.real("numerics.kappa");
   cfg.integrator = deck.string("numerics.integrator") == "rk4" ? Integrator::Rk4 : Integrator::SspRk3;
-  // Granular runs default to the thesis' 0.5: the dense-packing dissipation F
-  // is not part of the signal speed, and at 0.8 a frictional bed keeps a
-  // standing oscillation (tests/verification/test_multiphase_verification.cpp).
-  if (!deck.has("numerics.cfl")) deck.set("numerics.cfl", YAML::Node(cfg.granular.bins.n > 0 ? 0.5 : 0.8));
+  // 0.8 with bins too, now that the dense-packing dissipation F is part of
+  // the signal rate (numerics/cfl.hpp; docs/model.md, "Time step").
+  if (!deck.has("numerics.cfl")) deck.set("numerics.cfl", YAML::Node(0.8));
   cfg.cfl = deck.real("numerics.cfl");
   cfg.dt_max = deck.real("numerics.dt_max");
 

@@ -170,7 +170,7 @@ std::vector<KeySpec> build_schema() {
   s.choice("numerics.riemann_solver", "hllc", {"hllc"}, "gas Riemann solver");
   s.choice("numerics.integrator", "ssprk3", {"ssprk3", "rk4"},
            "time integrator: SSP-RK3 (Shu-Osher), or classical fourth-order RK");
-  s.real("numerics.cfl", "", 0.01, 1, "Courant number (default 0.8 for gas only, 0.5 with particle bins)");
+  s.real("numerics.cfl", "", 0.01, 1, "Courant number (default 0.8)");
   s.real("numerics.dt_max", "0", 0, 1e300, "upper bound on the time step [s] (0: none)");
 
   s.section("initial", "initial condition", true);
@@ -184,6 +184,11 @@ std::vector<KeySpec> build_schema() {
   s.choice("initial.shock.axis", "x", {"x", "y", "z"}, "axis the shock travels along");
   s.choice("initial.shock.direction", "positive", {"positive", "negative"},
            "direction of travel; the shocked gas lies behind");
+  s.boolean("initial.hydrostatic", "",
+            "start the gas in isothermal hydrostatic balance, p = p_state exp(g . (x - reference)/(R T)) "
+            "(default: true when granular.terms.gravity is on)");
+  s.list("initial.hydrostatic_reference", KeyType::RealList, 1, 3, -1e300, 1e300,
+         "point where the given gas pressures hold (default: mesh.lower, the floor)");
   s.add("initial.regions", KeyType::SectionList,
         "regions painted over the background, in order (later regions win)");
   s.choice("initial.regions[].shape", "", {"halfspace", "box", "sphere", "cylinder"}, "region shape").required = true;

@@ -10,6 +10,7 @@
 #include "grainshock/numerics/flux_divergence.hpp"
 #include "grainshock/numerics/runge_kutta.hpp"
 #include "grainshock/physics/coupling/bin_hoop_pressure.hpp"
+#include "grainshock/physics/coupling/gravity_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/source_kernel.hpp"
 #include "grainshock/physics/gas/gas_kernels.hpp"
@@ -63,8 +64,6 @@ SourceModel make_source_model(const GranularConfig& g) {
   m.switches.bin_drag = g.bin_drag;
   m.switches.heat_transfer = g.heat_transfer;
   m.switches.pte = g.pte;
-  m.switches.gravity = g.gravity_on;
-  for (int d = 0; d < 3; ++d) m.switches.gravity_vec[d] = g.gravity[d];
   m.switches.rdf = g.rdf;
   return m;
 }
@@ -107,7 +106,7 @@ double Simulation::max_signal_rate() {
   if (rate_current_) return signal_rate_;
   double rate = 0;
   Kokkos::parallel_reduce("numerics::max_signal_rate", interior_cells(config_.grid),
-                          MaxSignalRate{fields_.W, fields_.C, layout_, config_.grid, config_.eos},
+                          MaxSignalRate{fields_.W, fields_.C, layout_, config_.grid, config_.eos, model_.dense},
                           Kokkos::Max<double>(rate));
   signal_rate_ = rate;
   rate_current_ = true;
@@ -214,6 +213,11 @@ void Simulation::compute_rhs() {
   if (granular() && config_.granular.lift)
     Kokkos::parallel_for("granular::lift", interior,
                          LiftForce{fields_.W, fields_.dU, layout_, g, config_.granular.lift_coefficient});
+  if (config_.granular.gravity_on) {
+    GravityForce gravity{fields_.U, fields_.dU, layout_};
+    for (int d = 0; d < 3; ++d) gravity.g[d] = config_.granular.gravity[d];
+    Kokkos::parallel_for("coupling::gravity", interior, gravity);
+  }
 }
 
 void Simulation::advance(double dt) {

@@ -11,7 +11,7 @@ void paint_initial_state(const FieldView& U, const BlockGrid& g, const VariableL
   for (size_t r = 0; r < ic.regions.size(); ++r) host(r) = ic.regions[r];
   Kokkos::deep_copy(regions, host);
   Kokkos::parallel_for("problems::paint_initial_state", all_cells(g),
-                       PaintInitialState{U, g, vars, eos, bins, ic.background, regions});
+                       PaintInitialState{U, g, vars, eos, bins, ic.background, regions, ic.hydrostatic});
 }
 
 }  // namespace grainshock

@@ -2,7 +2,7 @@
 // PHYSICS.md "Sources (Ch. 4.3)"): each sub-integrator against a fine-step
 // RK4 solution (1e5 substeps) of the same ODE, conservation for 1, 2 and 8
 // bins with absent bins, Theta = 0 / alpha = 0 robustness, huge-dt stability,
-// gravity, the zero-granular-temperature option, and a device-kernel run.
+// the zero-granular-temperature option, and a device-kernel run.
 // "[measured]" lines print the errors the assertions bound.
 
 #include <gtest/gtest.h>
@@ -1159,53 +1159,6 @@ TEST(Robustness, NoReversalForAnyDt) {
     prev = mag;
   }
   EXPECT_LT(prev, 1e-9 * std::hypot(d0x, d0y));
-}
-
-// ---------------------------------------------------------------- gravity --
-
-// Drag off: every velocity gains g dt, the gas internal energy is unchanged
-// and the total energy changes by the work sum m g . v_mid dt. Drag on: the
-// relative velocities are those of the run without gravity (a uniform
-// acceleration commutes with drag at frozen K).
-TEST(Gravity, UniformKickThatHeatsNothing) {
-  TwoBin s;
-  s.sw.gravity = true;
-  s.sw.gravity_vec[0] = 0.0;
-  s.sw.gravity_vec[1] = -9.81;
-  s.sw.gravity_vec[2] = 3.0;
-  const int dim = 3;
-  const double dt = 1e-3;
-  {
-    gc::SourceSwitches sw = s.sw;
-    sw.drag = sw.bin_drag = sw.heat_transfer = false;
-    MixtureCell a = s.c;
-    gc::integrate_drag_heat(a, s.mat, s.eos, s.tr, sw, dim, dt);
-    double work = 0;
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(vel(a.gas, k), vel(s.c.gas, k) + sw.gravity_vec[k] * dt, 1e-12);
-      work += sw.gravity_vec[k] * dt * 0.5 * (a.gas.momentum[k] + s.c.gas.momentum[k]);
-      for (int l = 0; l < 2; ++l) {
-        EXPECT_NEAR(vel(a.bin[l], k), vel(s.c.bin[l], k) + sw.gravity_vec[k] * dt, 1e-12);
-        work += sw.gravity_vec[k] * dt * 0.5 * (a.bin[l].momentum[k] + s.c.bin[l].momentum[k]);
-      }
-    }
-    const double e0 = gc::gas_internal_energy(s.c.gas, dim);
-    EXPECT_NEAR(gc::gas_internal_energy(a.gas, dim), e0, 1e-13 * e0);
-    const double dE = totals(a, dim).energy - totals(s.c, dim).energy;
-    EXPECT_NEAR(dE, work, 1e-6 * std::fabs(work));
-    EXPECT_GT(std::fabs(work), 1e-3);
-  }
-  {
-    MixtureCell a = s.c, b = s.c;
-    gc::SourceSwitches nog = s.sw;
-    nog.gravity = false;
-    gc::integrate_drag_heat(a, s.mat, s.eos, s.tr, s.sw, dim, dt);
-    gc::integrate_drag_heat(b, s.mat, s.eos, s.tr, nog, dim, dt);
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(vel(a.gas, k) - vel(a.bin[0], k), vel(b.gas, k) - vel(b.bin[0], k), 1e-10);
-      EXPECT_NEAR(vel(a.bin[1], k) - vel(b.bin[1], k), s.sw.gravity_vec[k] * dt, 1e-10);
-    }
-  }
 }
 
 // ----------------------------------------------------------------- device --

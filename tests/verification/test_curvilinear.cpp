@@ -386,14 +386,15 @@ TEST(SedovBlast, AxisymmetricIsSphericalAgainstSelfSimilarSolution) {
 namespace {
 
 // A Mach 1.5 shock running into air laden with 10 um grains (alpha 1e-3),
-// relaxing behind the front, on r (or x) in [R0, R0 + 1] m.
+// relaxing behind the front, on r (or x) in [R0, R0 + 1] m. "cartesian_2d"
+// is the planar twin of the r-z mesh (same cells, so the same time step).
 std::string dusty_shock_deck(const std::string& geometry, double r0) {
   char mesh[400];
-  if (geometry == "axisymmetric")
+  if (geometry == "axisymmetric" || geometry == "cartesian_2d")
     std::snprintf(mesh, sizeof mesh,
-                  "mesh: {dim: 2, geometry: axisymmetric, cells: [200, 4], block_cells: [50, 4], lower: [%.1f, 0.0], "
+                  "mesh: {dim: 2, geometry: %s, cells: [200, 4], block_cells: [50, 4], lower: [%.1f, 0.0], "
                   "upper: [%.1f, 0.02]}\nboundary: {y_lower: periodic, y_upper: periodic}\n",
-                  r0, r0 + 1.0);
+                  geometry == "axisymmetric" ? "axisymmetric" : "cartesian", r0, r0 + 1.0);
   else
     std::snprintf(mesh, sizeof mesh,
                   "mesh: {dim: 1, geometry: %s, cells: [200], block_cells: [50], lower: [%.1f], upper: [%.1f]}\n",
@@ -440,13 +441,17 @@ double relative_l1(const std::vector<double>& a, const std::vector<double>& b) {
 // and the hoop terms act at the L/R0 = 1e-3 level, so each curvilinear run
 // must reproduce the planar profiles of gas pressure and particle volume
 // fraction to within that order; at R0 = 1 m (measured alongside) the
-// geometry is visible, which shows the comparison can tell.
+// geometry is visible, which shows the comparison can tell. The r-z run is
+// compared with a planar 2D run on the same cells: its time step is that of
+// a 2D mesh, and against the 1D planar run the alpha difference was 3.4e-3
+// at CFL 0.8, time-step error rather than geometry.
 TEST(CurvilinearFarFromAxis, PlanarDustyShockReproduced) {
-  const auto planar = dusty_shock_profiles("cartesian", 1000.0);
   for (const char* geometry : {"cylindrical", "spherical", "axisymmetric"}) {
+    const std::string planar_geometry = std::string(geometry) == "axisymmetric" ? "cartesian_2d" : "cartesian";
+    const auto planar = dusty_shock_profiles(planar_geometry, 1000.0);
     const auto far = dusty_shock_profiles(geometry, 1000.0);
     const auto near = dusty_shock_profiles(geometry, 1.0);
-    const auto planar_near = dusty_shock_profiles("cartesian", 1.0);
+    const auto planar_near = dusty_shock_profiles(planar_geometry, 1.0);
     const double dp = relative_l1(far.p, planar.p), da = relative_l1(far.alpha, planar.alpha);
     const double dp_near = relative_l1(near.p, planar_near.p), da_near = relative_l1(near.alpha, planar_near.alpha);
     std::printf("dusty shock %-13s: relative L1 against planar at R0 = 1000 m: p %.2e alpha %.2e; at R0 = 1 m: "

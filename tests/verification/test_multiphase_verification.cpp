@@ -16,6 +16,7 @@
 
 #include "grainshock/diagnostics/run_diagnostics.hpp"
 #include "grainshock/physics/granular/friction.hpp"
+#include "grainshock/physics/granular/solids_pressure.hpp"
 #include "tests/support/run_helpers.hpp"
 
 namespace gs = grainshock;
@@ -226,6 +227,78 @@ TEST(MultiphasePressureEquilibrium, TwoDimensionalCircularRegionDiagonalVelocity
     const auto w = run_equilibrium(deck, c.overrides, 250, 25, u0, t);
     check_equilibrium_case(c, w, "2D", 250, t);
   }
+}
+
+// Dense-packing flux F and the gas (docs/model.md, "Dense-packing flux and
+// the gas"). One bin at rest in a periodic bed of alpha 0.30 | 0.38 | 0.45
+// (below the friction onset) under a uniform gas at rest, with Theta chosen
+// per region so the solids pressure is the same everywhere: no force on
+// anything, and c_s > 0, so F = c_raw (alpha_M/alpha_max)(arL - arR)/2 is
+// the only flux. The solids volume F moves must displace as much gas;
+// otherwise alpha_g changes with no matching gas mass and energy and the gas
+// pressure jumps by O(dt) in the first step. With the displacement, the gas
+// can only respond to the bin's motion: F mixes alpha and Theta at the jumps,
+// p_s (non-linear in alpha) is no longer uniform there, the bin accelerates
+// (O(dt)) and moves gas (O(dt^2)). Measured (one step at the CFL dt, 5 mm
+// cells): |d alpha| 2.1e-3; |dp|/p 6.8e-6 and |u_g| 1.9e-4 m/s, falling
+// 3.1x and 8x when dt halves; with the displacement flux removed 3.6e-3
+// (the estimate gamma |d alpha|/alpha_g = 5e-3) and 0.12 m/s, falling 1.6x
+// and 3.2x. Bounds: |dp|/p < 1e-2 |d alpha| (3x the physical response,
+// 180x below the inconsistency), |u_g| < 1e-3 m/s, ratio > 2.5.
+TEST(MultiphasePressureEquilibrium, DensePackingFluxKeepsPressureUniform) {
+  const double rho_s = 2500, d = 1e-3, e = 1.0;
+  const double alphas[3] = {0.30, 0.38, 0.45};
+  double theta[3];
+  // p_s is linear in Theta for one bin: p_s(alpha, Theta) = Theta p_s(alpha, 1).
+  const double theta_dense = 4.0;
+  auto ps_unit = [&](double a) {
+    const double one = 1.0;
+    return gs::granular::solids_pressure_poly(0, &a, &rho_s, &d, &one, 1, e);
+  };
+  for (int r = 0; r < 3; ++r) theta[r] = theta_dense * ps_unit(alphas[2]) / ps_unit(alphas[r]);
+  char deck[2048];
+  std::snprintf(deck, sizeof deck,
+                "problem: {t_end: 1.0}\n"
+                "mesh: {dim: 1, cells: [120], block_cells: [40], lower: [0.0], upper: [0.6]}\n"
+                "boundary: {x_lower: periodic, x_upper: periodic}\n"
+                "granular:\n"
+                "  bins: [{diameter: %g, density: %g, cv: 800.0, restitution: %g}]\n"
+                "initial:\n"
+                "  state: {T: 300.0, p: 1.0e5, bins: [{alpha: %.17g, theta: %.17g}]}\n"
+                "  regions:\n"
+                "    - {shape: box, lower: [0.2], upper: [0.4], state: {T: 300.0, p: 1.0e5,"
+                " bins: [{alpha: %.17g, theta: %.17g}]}}\n"
+                "    - {shape: box, lower: [0.4], upper: [0.6], state: {T: 300.0, p: 1.0e5,"
+                " bins: [{alpha: %.17g, theta: %.17g}]}}\n",
+                d, rho_s, e, alphas[0], theta[0], alphas[1], theta[1], alphas[2], theta[2]);
+  // Largest |p - p0|/p0 and |u_gas| [m/s] after one step of dt.
+  auto first_step = [&](double dt_fraction, double& dp, double& du, double& dalpha) {
+    auto sim = gs::testing::make_simulation(deck, {});
+    sim.advance(dt_fraction * sim.stable_dt());
+    const auto s = gs::take_snapshot(sim);
+    dp = du = dalpha = 0;
+    for (double p : field_values(s, "gas.p")) dp = std::max(dp, std::fabs(p - 1e5) / 1e5);
+    for (double u : field_values(s, "gas.u")) du = std::max(du, std::fabs(u));
+    const auto& a = field_values(s, "bin1.alpha");
+    for (size_t o = 0; o < a.size(); ++o) {
+      const double x = (o + 0.5) * 0.6 / a.size();
+      const double a0 = x < 0.2 ? alphas[0] : x < 0.4 ? alphas[1] : alphas[2];
+      dalpha = std::max(dalpha, std::fabs(a[o] - a0));
+    }
+  };
+  double dp1, du1, da1, dp2, du2, da2;
+  first_step(1.0, dp1, du1, da1);
+  first_step(0.5, dp2, du2, da2);
+  std::printf("dense-packing flux at a bed at rest, one step: dt: |dp|/p %.3e, |u_g| %.3e m/s, |d alpha| %.3e; dt/2: "
+              "%.3e, %.3e m/s, %.3e; pressure ratio %.2f\n",
+              dp1, du1, da1, dp2, du2, da2, dp1 / dp2);
+  // F really moved solids volume: the first-order size of |d alpha|
+  // (c dt/dx (arL - arR)/(2 rho_s) ~ 1e-3 here) halves with dt.
+  EXPECT_GT(da1, 1e-4);
+  EXPECT_GT(da1 / da2, 1.8);
+  EXPECT_LT(dp1, 1e-2 * da1);
+  EXPECT_LT(du1, 1e-3);
+  EXPECT_GT(dp1 / dp2, 2.5);
 }
 
 // ---------------------------------------------------------------------------
@@ -762,45 +835,32 @@ GranularShockResult granular_shock_run(const std::vector<std::string>& overrides
 // alpha_s2 to ~2e-4.
 // Measured at 0.1 mm cells, CFL 0.5: alpha_s2 = 0.59982, S = 3.0051 m/s,
 // mismatch +2.0e-4 (momentum) and +1.8e-4 (mass), plateau quiet (|alpha -
-// alpha_s2| < 1e-5). Asserted: 1% on both, quiet plateau (< 1e-4). At the
-// default CFL 0.8 the plateau carries a standing cell-to-cell oscillation
-// (|alpha - alpha_s2| 2.2e-3, p_fric +-25%; see FrictionalBedQuietAtDefaultCfl)
-// and the momentum mismatch is 1.1% (mass -0.2%): asserted 3% there.
+// alpha_s2| < 1e-5); the same at CFL 0.8. Asserted: 1% on both, quiet
+// plateau (< 1e-4), at both CFL.
+// Found by this test at CFL 0.8: with the time step from |u| + c alone, the
+// bed behind the compaction shock kept a grid-scale oscillation, |alpha -
+// alpha_s2| up to 2.2e-3 (p_fric 1.6 .. 2.2 kPa around 1.88 kPa, u +-0.07
+// m/s, momentum mismatch 1.1%) that did not decay; 6e-6 at CFL <= 0.6, 2e-5
+// with F off. Cause: the dense-packing dissipation F adds lambda (arL -
+// arR)/2 to the mass flux, lambda = c (1 + |M|(1 - G/2)) alpha_M/alpha_max,
+// on top of AUSM+-up's own dissipation, so the explicit step was over its
+// diffusion limit. Fixed by counting lambda in the signal rate (|u| + c +
+// lambda, numerics/cfl.hpp; with max(c, lambda) instead of the sum the
+// oscillation stays at 2.3e-3): now 2.9e-6 at CFL 0.8.
 TEST(MultiphaseGranularRiemann, FrictionalCompactionShockSpeedMatchesRankineHugoniot) {
   for (const double cfl : {0.5, 0.8}) {
     const auto r = granular_shock_run({"numerics.cfl=" + std::to_string(cfl)});
-    const double tol = cfl < 0.6 ? 0.01 : 0.03;
+    const double tol = 0.01;
     EXPECT_EQ(r.theta_max, 0.0);
     EXPECT_GT(r.alpha2, 0.55);
     EXPECT_LT(r.alpha2, 0.65);
     EXPECT_LT(std::fabs(r.u2), 0.01);  // the compacted bed is at rest (V = 0.5 m/s)
     EXPECT_LT(std::fabs(r.S / r.S_mom - 1), tol) << "CFL " << cfl;
     EXPECT_LT(std::fabs(r.S / r.S_mass - 1), tol) << "CFL " << cfl;
-    if (cfl < 0.6) {
-      EXPECT_LT(r.noise, 1e-4);
-    }
+    EXPECT_LT(r.noise, 1e-4) << "CFL " << cfl;
   }
 }
 
-// Found by this test and fixed by the granular default CFL of 0.5 (the
-// text's): at CFL 0.8 the run above showed: behind the compaction
-// shock the bed at alpha ~ 0.6 keeps a grid-scale oscillation, |alpha -
-// alpha_s2| up to 2.2e-3 (p_fric 1.6 .. 2.2 kPa around 1.88 kPa, u +-0.07
-// m/s) that does not decay; at CFL <= 0.6 it is 6e-6 and with
-// dense_packing.dissipation false (F off) 2e-5 at CFL 0.8. Probable cause:
-// the dense-packing dissipation F adds to the mass flux a diffusion
-// c (1 + |M|(1 - G/2)) (alpha_M/alpha_max) (arL - arR)/2 on top of
-// AUSM+-up's own, so the flux's effective signal speed exceeds the |u| + c
-// the time step is computed from (numerics/cfl.hpp); the explicit step is
-// then over its diffusion limit in the stiff frictional regime. Possible
-// fixes: include F's coefficient in MaxSignalRate (rate ~ |u| + c (1 +
-// 0.5 alpha_M/alpha_max (1 + |M|)) for granular cells), or a lower default
-// CFL for granular runs (the text's explosion runs used 0.5).
-TEST(MultiphaseGranularRiemann, FrictionalBedQuietAtDefaultCfl) {
-  const auto r = granular_shock_run({});
-  EXPECT_LT(r.noise, 1e-4);
-  EXPECT_LT(std::fabs(r.S / r.S_mom - 1), 0.01);
-}
 
 // ---------------------------------------------------------------------------
 // 5. Admissibility under stress: absent bins, Theta = 0, near-packed beds.

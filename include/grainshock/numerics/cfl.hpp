@@ -1,7 +1,8 @@
 #pragma once
 // Largest signal rate sum_d (|u_d| + c)/dx_d over interior cells, of the gas
-// (sound speed) and of every present bin (mixture compaction speed); the time
-// step is cfl / rate. A cell that fails the admissibility check
+// (sound speed) and of every present bin (mixture compaction speed plus the
+// speed of the dense-packing dissipation F, granular/ausm_flux.hpp); the
+// time step is cfl / rate. A cell that fails the admissibility check
 // (numerics/admissibility.hpp) reports the largest double so the driver
 // stops with an error.
 #include <Kokkos_Core.hpp>
@@ -11,6 +12,7 @@
 #include "grainshock/mesh/block_grid.hpp"
 #include "grainshock/numerics/admissibility.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
+#include "grainshock/physics/granular/ausm_flux.hpp"
 #include "grainshock/state/fields.hpp"
 #include "grainshock/state/variables.hpp"
 
@@ -23,6 +25,7 @@ struct MaxSignalRate {
   VariableLayout vars;
   BlockGrid grid;
   gas::IdealGas eos;
+  granular::DensePacking dense;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, double& rate) const {
     int bin;
@@ -33,12 +36,18 @@ struct MaxSignalRate {
     const double c = eos.sound_speed(W(b, vars.prim_density(), k, j, i), W(b, vars.prim_pressure(), k, j, i));
     double r = 0;
     for (int d = 0; d < vars.dim; ++d) r += (std::fabs(W(b, vars.prim_velocity(d), k, j, i)) + c) / grid.dx[d];
+    double alpha_solid = 0;
+    for (int l = 0; l < vars.nbins; ++l) alpha_solid += W(b, vars.prim_alpha(l), k, j, i);
     for (int l = 0; l < vars.nbins; ++l) {
       if (!(W(b, vars.prim_alpha(l), k, j, i) > 0.0)) continue;
       const double c_s = C(b, vars.closure_compaction_speed(), k, j, i);
+      const double alpha_max = C(b, vars.closure_alpha_max(), k, j, i);
       double rb = 0;
-      for (int d = 0; d < vars.dim; ++d)
-        rb += (std::fabs(W(b, vars.prim_bin_velocity(l, d), k, j, i)) + c_s) / grid.dx[d];
+      for (int d = 0; d < vars.dim; ++d) {
+        const double u = std::fabs(W(b, vars.prim_bin_velocity(l, d), k, j, i));
+        const double lambda_F = granular::dense_packing_speed(c_s, u, alpha_solid, alpha_max, dense);
+        rb += (u + c_s + lambda_F) / grid.dx[d];
+      }
       r = rb > r ? rb : r;
     }
     // An overflowing rate (finite states, absurd speeds) counts as non-physical too.

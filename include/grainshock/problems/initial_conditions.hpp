@@ -2,6 +2,7 @@
 // Initial mixture state: a background, optionally a planar shock, then
 // regions painted in order. Evaluated on the device at each cell centre.
 #include <Kokkos_Core.hpp>
+#include <cmath>
 #include <vector>
 
 #include "grainshock/mesh/block_grid.hpp"
@@ -54,9 +55,25 @@ struct Region {
   }
 };
 
+// An isothermal gas at rest under gravity g: each cell's gas pressure and
+// density are the painted ones times exp(g . (x - reference)/(R T)), so the
+// pressure a state gives holds at the reference point and dp/dx = rho_g g.
+struct HydrostaticGas {
+  bool on = false;
+  double g[3] = {0, 0, 0};
+  double reference[3] = {0, 0, 0};
+
+  KOKKOS_INLINE_FUNCTION double factor(const double x[3], int dim, double R, double T) const {
+    double gx = 0;
+    for (int d = 0; d < dim; ++d) gx += g[d] * (x[d] - reference[d]);
+    return std::exp(gx / (R * T));
+  }
+};
+
 struct InitialCondition {
   MixturePrimitive background;
   std::vector<Region> regions;  // a shock is a halfspace region holding the post-shock state
+  HydrostaticGas hydrostatic;
 };
 
 struct PaintInitialState {
@@ -67,6 +84,7 @@ struct PaintInitialState {
   BinSet bins;
   MixturePrimitive background;
   Kokkos::View<const Region*> regions;
+  HydrostaticGas hydrostatic;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     int bc[3];
@@ -83,8 +101,14 @@ struct PaintInitialState {
       else
         inside = r;
     }
+    MixturePrimitive w = inside >= 0 ? regions(inside).state : background;
+    if (hydrostatic.on) {
+      const double f = hydrostatic.factor(x, grid.dim, eos.R, eos.temperature(w.gas.rho, w.gas.p));
+      w.gas.p *= f;
+      w.gas.rho *= f;
+    }
     double u[kMaxConserved];
-    mixture_to_conserved(inside >= 0 ? regions(inside).state : background, vars, bins, eos, u);
+    mixture_to_conserved(w, vars, bins, eos, u);
     u[vars.gas_energy()] += added_energy;
     for (int c = 0; c < vars.num_conserved(); ++c) U(b, c, k, j, i) = u[c];
   }

@@ -48,12 +48,15 @@ struct VariableLayout {
 
   // Face quantities per direction (granular runs only): interface gas
   // pressure, sum of upwinded solids fractions, sum of alpha u (= mdot/rho_s),
-  // then each bin's upwinded normal velocity.
+  // the part of that sum the dense-packing flux F carries (sum F/rho_s, the
+  // solids volume F moves, which displaces as much gas), then each bin's
+  // upwinded normal velocity.
   KOKKOS_INLINE_FUNCTION int face_gas_pressure() const { return 0; }
   KOKKOS_INLINE_FUNCTION int face_alpha_solid() const { return 1; }
   KOKKOS_INLINE_FUNCTION int face_alpha_velocity() const { return 2; }
-  KOKKOS_INLINE_FUNCTION int face_bin_velocity(int l) const { return 3 + l; }
-  KOKKOS_INLINE_FUNCTION int num_face() const { return 3 + nbins; }
+  KOKKOS_INLINE_FUNCTION int face_dense_volume_flux() const { return 3; }
+  KOKKOS_INLINE_FUNCTION int face_bin_velocity(int l) const { return 4 + l; }
+  KOKKOS_INLINE_FUNCTION int num_face() const { return 4 + nbins; }
 
   std::vector<std::string> conserved_names() const;
 };

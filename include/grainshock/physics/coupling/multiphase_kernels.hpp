@@ -171,7 +171,7 @@ struct GranularFaceFlux {
       at_l += W(b, vars.prim_alpha(l), k - dk, j - dj, i - di);
       at_r += W(b, vars.prim_alpha(l), k, j, i);
     }
-    double alpha_face_sum = 0, alpha_u_sum = 0;
+    double alpha_face_sum = 0, alpha_u_sum = 0, dense_volume_sum = 0;
     for (int l = 0; l < vars.nbins; ++l) {
       granular::AusmSide L, R, L1, R1;
       face_pair(W, b, vars.prim_alpha(l), k, j, i, L.alpha, R.alpha, L1.alpha, R1.alpha);
@@ -224,9 +224,11 @@ struct GranularFaceFlux {
       A(b, vars.face_bin_velocity(l), k, j, i) = f.u_face;
       alpha_face_sum += f.alpha_face;
       alpha_u_sum += f.mass / rho_s;
+      dense_volume_sum += f.dissipation / rho_s;
     }
     A(b, vars.face_alpha_solid(), k, j, i) = alpha_face_sum;
     A(b, vars.face_alpha_velocity(), k, j, i) = alpha_u_sum;
+    A(b, vars.face_dense_volume_flux(), k, j, i) = dense_volume_sum;
   }
 };
 

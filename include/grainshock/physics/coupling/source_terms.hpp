@@ -2,7 +2,7 @@
 // Strang-split source integrators of the gas + polydisperse granular model
 // (dissertation 4.3, eq. 4.24-4.50, with the corrections listed in docs/model.md):
 //   S^{2 dt} = S_qD^dt( S_Theta^dt( S_qD^dt( S_Theta^dt(U) ) ) )   (4.29)
-// integrate_drag_heat is S_qD (drag, bin-bin drag, convective heat, gravity),
+// integrate_drag_heat is S_qD (drag, bin-bin drag, convective heat),
 // integrate_pte is S_Theta (viscous damping, slip production and collisional
 // dissipation of the pseudo-thermal energy). Both act on one cell and are
 // pure device functions. Mass (every alpha rho) is never changed.
@@ -16,8 +16,7 @@
 //                                     + alpha_l rho_l e_l ]          (internal).
 // The granular kinetic energy is not stored, so it is balanced against the
 // gas energy: each sub-step changes the stored energies by exactly minus the
-// change in granular kinetic energy and E_tot is conserved to round-off
-// (gravity excepted: it adds the work sum_k alpha_k rho_k g . v_k,mid dt).
+// change in granular kinetic energy and E_tot is conserved to round-off.
 //   S_qD:  gas E    += sum_m Delta e_gm - sum_m Delta KE_m            (4.41)
 //          bin e_m  -= Delta e_gm                                     (4.42)
 //          (Delta KE_m includes the bin-bin drag; the kinetic energy that
@@ -68,9 +67,7 @@ using gas::IdealGas;
 enum class DragScheme : int { Coupled = 0, PairwiseSequential = 1 };
 
 struct SourceSwitches {
-  bool drag = true, bin_drag = true, heat_transfer = true, pte = true,
-       gravity = false;
-  double gravity_vec[3] = {0, 0, 0};  // m/s^2, used when gravity is on
+  bool drag = true, bin_drag = true, heat_transfer = true, pte = true;
   // Additions to the requested interface (defaults are the thesis model):
   DragScheme drag_scheme = DragScheme::Coupled;
   granular::RdfModel rdf = granular::RdfModel::Lebowitz;  // g0 in K_lm, xi_slip, c_gamma
@@ -324,34 +321,9 @@ KOKKOS_INLINE_FUNCTION void heat_transfer_update(MixtureCell& c,
   }
 }
 
-// Gravity: every phase gets the velocity kick g dt (momentum alpha rho g dt);
-// the gas total energy gets exactly its kinetic-energy change,
-// g . (p_old + p_new)/2 dt, so gravity heats nothing. (The bins' kinetic
-// energy follows from their momenta.) Absent-but-nonzero bins get the kick
-// too: no division is involved.
-KOKKOS_INLINE_FUNCTION void gravity_update(MixtureCell& c,
-                                           const SourceSwitches& sw, int dim,
-                                           double dt) {
-  const int nb = clamp_nbins(c.nbins);
-  if (c.gas.alpha_rho > 0.0) {
-    double dE = 0.0;
-    for (int k = 0; k < dim; ++k) {
-      const double p0 = c.gas.momentum[k];
-      const double p1 = p0 + c.gas.alpha_rho * sw.gravity_vec[k] * dt;
-      dE += sw.gravity_vec[k] * dt * 0.5 * (p0 + p1);
-      c.gas.momentum[k] = p1;
-    }
-    c.gas.energy += dE;
-  }
-  for (int l = 0; l < nb; ++l) {
-    if (!(c.bin[l].alpha_rho > 0.0)) continue;
-    for (int k = 0; k < dim; ++k)
-      c.bin[l].momentum[k] += c.bin[l].alpha_rho * sw.gravity_vec[k] * dt;
-  }
-}
-
-// S_qD^dt (4.29): drag (4.33-4.36), heat (4.37-4.38), energy (4.39-4.42),
-// then gravity. All K and h are evaluated from the incoming state.
+// S_qD^dt (4.29): drag (4.33-4.36), heat (4.37-4.38), energy (4.39-4.42).
+// All K and h are evaluated from the incoming state. (Gravity is in the
+// hyperbolic right-hand side: coupling/gravity_force.hpp.)
 KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCell& c,
                                                 const BinMaterial* mat,
                                                 const IdealGas& eos,
@@ -368,7 +340,6 @@ KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCell& c,
                                   : 0.0;
   drag_update(c, f, mat, tr, sw, dt);
   if (heat) heat_transfer_update(c, f, mat, eos, h, dt);
-  if (sw.gravity) gravity_update(c, sw, f.dim, dt);
 }
 
 // ----------------------------------------------------------- S_Theta parts --

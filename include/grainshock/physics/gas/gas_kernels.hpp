@@ -102,6 +102,26 @@ struct GasFaceFlux {
     F(b, vars.gas_density(), k, j, i) = scale * f.mass;
     for (int d = 0; d < vars.dim; ++d) F(b, vars.gas_momentum(d), k, j, i) = scale * f.momentum[d];
     F(b, vars.gas_energy(), k, j, i) = scale * f.energy;
+    if (MULTIPHASE) add_displacement_flux(A(b, vars.face_dense_volume_flux(), k, j, i), L, R, b, k, j, i);
+  }
+
+  // The dense-packing flux F moves solids volume phi = sum F_l/rho_l [m/s]
+  // through the face with no velocity behind it; the same volume of gas
+  // moves the other way, carrying its density, momentum and enthalpy from
+  // the side it leaves (upwind of -phi). Without it, wherever F acts, solids
+  // volume would change with no matching gas volume and a uniform p, u
+  // state across an alpha gradient would not stay uniform (docs/model.md,
+  // "Dense-packing flux and the gas").
+  KOKKOS_INLINE_FUNCTION void add_displacement_flux(const double phi, const GasPrimitive& L, const GasPrimitive& R,
+                                                    const int b, const int k, const int j, const int i) const {
+    if (phi == 0.0) return;
+    const GasPrimitive& G = phi < 0.0 ? L : R;
+    double v2 = 0;
+    for (int d = 0; d < vars.dim; ++d) v2 += G.u[d] * G.u[d];
+    const double gas_volume_flux = -phi;
+    F(b, vars.gas_density(), k, j, i) += gas_volume_flux * G.rho;
+    for (int d = 0; d < vars.dim; ++d) F(b, vars.gas_momentum(d), k, j, i) += gas_volume_flux * G.rho * G.u[d];
+    F(b, vars.gas_energy(), k, j, i) += gas_volume_flux * (eos.energy_per_volume(G.rho, v2, G.p) + G.p);
   }
 };
 

@@ -105,6 +105,7 @@ struct AusmFaceFlux {
   double u_face = 0.0;      // normal velocity, upwinded like Psi (sign of mdot)
   double u_advect = 0.0;    // U12 = c12 M12: mdot = U12 ar_up + F
   double p_face = 0.0;      // p12 of eq. 4.18 (already inside momentum[dir])
+  double dissipation = 0.0; // F, the dense-packing part of mdot (kg/m^2/s)
 };
 
 struct AusmCoefficients {
@@ -166,7 +167,7 @@ KOKKOS_INLINE_FUNCTION void ausm_up_flux(const AusmSide& L, const AusmSide& R, i
   out.mass = 0.0;
   out.momentum[0] = out.momentum[1] = out.momentum[2] = 0.0;
   out.pte = out.internal = 0.0;
-  out.alpha_face = out.u_face = out.u_advect = out.p_face = 0.0;
+  out.alpha_face = out.u_face = out.u_advect = out.p_face = out.dissipation = 0.0;
   const double ar_sum = arL + arR;
   if (!(ar_sum > 0.0)) return;  // bin absent on both sides: exactly zero flux
 
@@ -220,6 +221,23 @@ KOKKOS_INLINE_FUNCTION void ausm_up_flux(const AusmSide& L, const AusmSide& R, i
   out.u_face = P.u[dir];
   out.u_advect = U12;
   out.p_face = p12;
+  out.dissipation = F;
+}
+
+// Signal speed of the dense-packing dissipation F in a cell, for the time
+// step. F adds lambda (arL - arR)/2 to the mass flux, lambda =
+// c [1 + |M|(1 - G/2)] alpha_s/alpha_max, on top of AUSM's own dissipation,
+// so the bin's signal rate is |u| + c + lambda (numerics/cfl.hpp): in a
+// packed bed at rest lambda ~ c, moving (G = 0) lambda ~ c + |u|. Counting
+// only max(c, lambda) left a standing grid-scale oscillation in a frictional
+// bed at CFL 0.8 (tests/verification: FrictionalCompactionShockSpeed...).
+// The cell's own alpha_s stands in for the face's max of both sides.
+KOKKOS_INLINE_FUNCTION double dense_packing_speed(double c, double u_normal, double alpha_solid_total,
+                                                  double alpha_max, const DensePacking& dp) {
+  if (!dp.dissipation_F || !(c > 0.0) || !(alpha_max > 0.0)) return 0.0;
+  const double a = detail::nonneg(alpha_solid_total);
+  const AusmCoefficients k = ausm_dense_coefficients(a, alpha_max, dp);
+  return (c + detail::dabs(u_normal) * (1.0 - 0.5 * k.G)) * (a / alpha_max);
 }
 
 }  // namespace granular
