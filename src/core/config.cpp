@@ -211,6 +211,7 @@ void read_granular(const Deck& deck, RunConfig& cfg) {
   g.gravity_on = deck.boolean("granular.terms.gravity");
   g.lift = deck.boolean("granular.terms.lift") && cfg.grid.dim > 1;
   g.lift_coefficient = deck.real("granular.lift_coefficient");
+  g.free_surface_alpha = deck.real("granular.free_surface_alpha");
   if (g.gravity_on) {
     if (!deck.has("granular.gravity")) deck.fail("granular.terms.gravity", "needs granular.gravity (one entry per dimension)");
     const auto gv = deck.reals("granular.gravity");

@@ -159,6 +159,9 @@ std::vector<KeySpec> build_schema() {
   s.boolean("granular.terms.gravity", "false", "gravity on gas and particles");
   s.boolean("granular.terms.lift", "true", "Magnus lift C_l alpha rho_g (v_g - v_s) x curl v_g (2D and 3D; none in 1D)");
   s.real("granular.lift_coefficient", "0.5", 0, 10, "lift coefficient C_l");
+  s.real("granular.free_surface_alpha", "1e-6", 0, 1,
+         "below this volume fraction on either side of a face a bin's pressure fades from that face's momentum "
+         "flux (the free surface of a cloud or layer, docs/model.md)");
   s.list("granular.gravity", KeyType::RealList, 1, 3, -1e300, 1e300, "gravitational acceleration [m/s^2] per dimension");
 
   s.section("numerics", "discretisation");

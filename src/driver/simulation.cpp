@@ -46,6 +46,7 @@ GranularModel make_granular_model(const GranularConfig& g) {
   GranularModel m;
   m.bins = g.bins;
   m.alpha_max_single = g.alpha_max_single;
+  m.free_surface_alpha = g.free_surface_alpha;
   m.rdf = g.rdf;
   m.friction = g.friction;
   if (!g.friction_enabled) m.friction.Fr = 0.0;

@@ -58,14 +58,15 @@ TEST(FreeSurface, LayerEdgeBinsStaySlowerThanTheGas) {
 // (the runaway needs the resolved, very thin leading edge: 400 cells do not
 // show it):
 // the leading edge of the rock dust running ahead of the curtain must keep
-// a bounded Theta and move with the gas. Before PTE was shed from trace
-// cells (shed_trace_pte) Theta reached 7e6 m^2/s^2 at alpha ~ 1e-10 there
-// and the trace dust ran at twice the gas velocity.
+// a bounded Theta and move with the gas. With Theta MUSCL-reconstructed at
+// the bins' edges (GranularFaceFlux::bin_edge_in_stencil) it reached 1e7
+// m^2/s^2 at alpha ~ 1e-11 there and the trace dust ran at 280 m/s against
+// the gas's 155 m/s; with cell values at edges Theta <= 7 m^2/s^2.
 TEST(FreeSurface, CurtainLeadingEdgeKeepsBoundedTheta) {
   gs::Deck deck = gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/dense_curtain_1d.yaml");
   gs::Simulation sim(gs::make_run_config(deck));
-  // 3513 steps with the treatment; without it the runaway Theta shrinks the
-  // step so far that the run does not get there in 6000.
+  // ~4200 steps with the treatment; without it the runaway Theta shrinks
+  // the step so far that the run does not get there in 6000.
   while (sim.time() < 4.0e-4 * (1 - 1e-12) && sim.step() < 6000)
     sim.advance_with_retry(std::min(sim.stable_dt(), 4.0e-4 - sim.time()));
   ASSERT_GE(sim.time(), 4.0e-4 * (1 - 1e-12)) << "stopped after " << sim.step() << " steps";
@@ -77,13 +78,15 @@ TEST(FreeSurface, CurtainLeadingEdgeKeepsBoundedTheta) {
     const std::string p = "bin" + std::to_string(b);
     const auto a = field(p + ".alpha"), u = field(p + ".u"), th = field(p + ".theta");
     double speed = 0, theta = 0;
+    // Every cell the bin is present in (alpha > 1e-12, kAbsentAlpha): the
+    // runaway lived at alpha ~ 1e-11.
     for (size_t o = 0; o < a.size(); ++o)
-      if (a[o] > 1e-9) {
+      if (a[o] > 1e-12) {
         speed = std::max(speed, std::fabs(u[o]));
         theta = std::max(theta, th[o]);
       }
     std::printf("curtain %s: max speed %.1f m/s (gas %.1f), max Theta %.3g m^2/s^2\n", p.c_str(), speed, gas_max, theta);
-    EXPECT_LT(speed, 1.3 * gas_max) << p;
-    EXPECT_LT(theta, 1.0e3) << p;
+    EXPECT_LT(speed, 1.1 * gas_max) << p;
+    EXPECT_LT(theta, 100.0) << p;
   }
 }

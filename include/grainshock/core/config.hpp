@@ -33,6 +33,7 @@ struct GranularConfig {
   BinSet bins;
   std::vector<std::string> names;
   double alpha_max_single = 0.65;
+  double free_surface_alpha = 1e-6;
   granular::RdfModel rdf = granular::RdfModel::Lebowitz;
   bool friction_enabled = true;
   granular::FrictionParams friction;

@@ -25,9 +25,11 @@ namespace grainshock {
 // and its temperature as the gas temperature, so no division by a vanishing
 // alpha rho reaches a flux or a closure.
 constexpr double kAbsentAlpha = 1e-12;
-// Below this volume fraction on either side of a face a bin's solids
-// pressure no longer pushes across that face (GranularFaceFlux).
-constexpr double kTraceAlpha = 1e-6;
+// A bin's edge (cloud front, layer top) is in a face's stencil where its
+// alpha varies by more than this factor across the four cells; there its
+// specific energies (Theta, T) are taken from the cells, not reconstructed
+// (GranularFaceFlux, docs/model.md "Leading edges").
+constexpr double kEdgeAlphaRatio = 2.0;
 
 // Everything the granular kernels need to know about the model.
 struct GranularModel {
@@ -36,6 +38,10 @@ struct GranularModel {
   granular::RdfModel rdf = granular::RdfModel::Lebowitz;
   granular::FrictionParams friction;  // Fr = 0 when friction is off
   granular::DensePacking dense;
+  // Below this volume fraction on either side of a face a bin's solids
+  // pressure no longer pushes across that face (GranularFaceFlux;
+  // granular.free_surface_alpha).
+  double free_surface_alpha = 1e-6;
 };
 
 // W from U: gas (rho_g = alpha_g rho_g / alpha_g, velocity, p) and per bin
@@ -161,6 +167,19 @@ struct GranularFaceFlux {
     }
   }
 
+  // Whether bin l's alpha varies by more than kEdgeAlphaRatio across the
+  // face's four-cell stencil (an edge of the bin, or its absence).
+  KOKKOS_INLINE_FUNCTION bool bin_edge_in_stencil(int b, int l, int k, int j, int i) const {
+    double a[4];
+    load(W, b, vars.prim_alpha(l), k, j, i, a);
+    double lo = a[0], hi = a[0];
+    for (int s = 1; s < 4; ++s) {
+      lo = fmin(lo, a[s]);
+      hi = fmax(hi, a[s]);
+    }
+    return !(lo * kEdgeAlphaRatio > hi);
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     constexpr int di = DIR == 0, dj = DIR == 1, dk = DIR == 2;
     double cl, cr, cl1, cr1, aml, amr, aml1, amr1;
@@ -178,6 +197,13 @@ struct GranularFaceFlux {
       double th_l, th_r, th_l1, th_r1, T_l, T_r, T_l1, T_r1;
       face_pair(W, b, vars.prim_theta(l), k, j, i, th_l, th_r, th_l1, th_r1);
       face_pair(W, b, vars.prim_temperature(l), k, j, i, T_l, T_r, T_l1, T_r1);
+      // At a bin's edge the cell next to the face can lose most of its mass
+      // in a step; with Theta reconstructed apart from alpha the PTE it keeps
+      // is then no longer a mean of its neighbours' and Theta ran away
+      // (1e7 m^2/s^2 at the dense curtain's front). Cell values keep it one.
+      if (reconstruction == Reconstruction::Muscl && bin_edge_in_stencil(b, l, k, j, i)) {
+        th_l = th_l1, th_r = th_r1, T_l = T_l1, T_r = T_r1;
+      }
       for (int d = 0; d < vars.dim; ++d)
         face_pair(W, b, vars.prim_bin_velocity(l, d), k, j, i, L.u[d], R.u[d], L1.u[d], R1.u[d]);
       double ps_l, ps_r, ps_l1, ps_r1, pf_l, pf_r, pf_l1, pf_r1;
@@ -216,7 +242,8 @@ struct GranularFaceFlux {
       // free-surface condition p = 0 outside; the same p1/2 still acts on
       // both cells, so momentum stays conserved.
       const double a_min = fmin(W(b, vars.prim_alpha(l), k - dk, j - dj, i - di), W(b, vars.prim_alpha(l), k, j, i));
-      if (a_min < kTraceAlpha) f.momentum[DIR] -= (1.0 - fmax(a_min, 0.0) / kTraceAlpha) * f.p_face;
+      const double a_fs = model.free_surface_alpha;
+      if (a_min < a_fs) f.momentum[DIR] -= (1.0 - fmax(a_min, 0.0) / a_fs) * f.p_face;
       F(b, vars.bin_density(l), k, j, i) = f.mass;
       for (int d = 0; d < vars.dim; ++d) F(b, vars.bin_momentum(l, d), k, j, i) = f.momentum[d];
       F(b, vars.bin_pte(l), k, j, i) = f.pte;

@@ -20,23 +20,6 @@ struct SourceModel {
   coupling::SourceSwitches switches;
 };
 
-// At the leading edge of a cloud expanding into a region free of its bin
-// (alpha -> 0) transport drains mass faster than pseudo-thermal energy, so
-// Theta = PTE/(3/2 alpha rho) runs away (1e6-1e7 m^2/s^2 at alpha 1e-10 in
-// the dense-curtain scene) and its kinetic pressure flings the trace mass.
-// Below kTraceAlpha a bin's PTE is handed to the gas as heat: energy is
-// conserved, and the amounts are negligible for the gas (alpha rho ~ 1e-6
-// kg/m^3 at most).
-KOKKOS_INLINE_FUNCTION void shed_trace_pte(MixtureCell& c, const BinSet& bins) {
-  for (int l = 0; l < c.nbins; ++l) {
-    BinCell& bin = c.bin[l];
-    if (bin.alpha_rho < kTraceAlpha * bins.mat[l].density && bin.pte != 0.0) {
-      c.gas.energy += bin.pte;
-      bin.pte = 0.0;
-    }
-  }
-}
-
 struct GranularSources {
   FieldView U;
   VariableLayout vars;
@@ -60,7 +43,6 @@ struct GranularSources {
     }
     coupling::integrate_sources_half(c, model.bins.mat, eos, model.transport, model.switches, vars.dim, dt,
                                      pte_first);
-    shed_trace_pte(c, model.bins);
     for (int d = 0; d < vars.dim; ++d) U(b, vars.gas_momentum(d), k, j, i) = c.gas.momentum[d];
     U(b, vars.gas_energy(), k, j, i) = c.gas.energy;
     for (int l = 0; l < vars.nbins; ++l) {
