@@ -19,6 +19,7 @@ add_library(grainshock_lib STATIC
   io/output_dir.cpp
   io/snapshot.cpp
   io/xdmf_writer.cpp
+  mesh/block_tree.cpp
   mesh/geometry.cpp
   mesh/ghost_fill.cpp
   problems/initial_conditions.cpp
