@@ -12,6 +12,8 @@ add_library(grainshock_lib STATIC
   driver/run_loop.cpp
   driver/stall_detector.cpp
   driver/simulation.cpp
+  io/checkpoint.cpp
+  io/hdf5_util.cpp
   io/hdf5_writer.cpp
   io/durable_file.cpp
   io/field_descriptions.cpp

@@ -1,4 +1,5 @@
 // grainshock DECK.yaml [section.key=value ...] [--check] [--keys]
+// grainshock --restart CHECKPOINT.h5 [section.key=value ...]
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
@@ -19,6 +20,7 @@
 #include "grainshock/driver/memory_estimate.hpp"
 #include "grainshock/driver/run_loop.hpp"
 #include "grainshock/driver/simulation.hpp"
+#include "grainshock/io/checkpoint.hpp"
 #include "grainshock/io/output_dir.hpp"
 
 namespace {
@@ -33,20 +35,46 @@ int report(const char* kind, const std::string& message, int code) {
   return code;
 }
 
-int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg) {
+int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg, const grainshock::Checkpoint* restart,
+             const std::string& restart_path) {
   std::fputs(grainshock::startup_banner(cfg, deck).c_str(), stdout);
-  std::fflush(stdout);
   grainshock::Simulation sim(cfg);
-  const auto summary = grainshock::run_to_end(sim, deck);
+  if (restart) {
+    grainshock::restore_checkpoint(sim, *restart, restart_path);
+    std::printf("grainshock: continuing from %s at step %ld, t = %.9g s\n", restart_path.c_str(), sim.step(),
+                sim.time());
+  }
+  std::fflush(stdout);
+  const auto summary = grainshock::run_to_end(sim, deck, true, restart ? &restart->progress : nullptr);
   std::printf("grainshock: %ld steps to t = %.6g s in %.2f s (%.3e cell-updates/s); output in %s\n", summary.steps,
               summary.time, summary.wall_seconds, summary.cell_updates_per_second, summary.output_dir.c_str());
+  if (summary.stopped_at_wall_time)
+    std::printf("grainshock: stopped at problem.wall_time (%.6g s) before t_end; continue with: grainshock --restart "
+                "%s\n",
+                cfg.wall_time, summary.checkpoint.c_str());
   return 0;
+}
+
+// The deck of a restart: the checkpoint's own, with the command line's
+// overrides; those may change anything but the mesh and the bins.
+grainshock::Deck restart_deck(const std::string& path, const grainshock::Checkpoint& c,
+                              const std::vector<std::string>& overrides) {
+  const auto original = grainshock::Deck::from_string(c.deck_yaml, path + " (its deck)");
+  auto deck = grainshock::Deck::from_string(c.deck_yaml, path + " (its deck)", overrides);
+  for (const char* section : {"mesh", "granular.bins"}) {
+    const bool had = original.has(section), has = deck.has(section);
+    if (had != has || (had && YAML::Dump(original.node(section)) != YAML::Dump(deck.node(section))))
+      throw grainshock::InputError("command line", section,
+                                   "a restart cannot change the mesh or the bins; drop that override, or start a new "
+                                   "run from a deck");
+  }
+  return deck;
 }
 
 // Kokkos is started only here, and every way a run can fail becomes a
 // message and an exit code: nothing escapes to a crash or an abort.
 int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const grainshock::RunConfig& cfg,
-                         bool ignore_memory) {
+                         bool ignore_memory, const grainshock::Checkpoint* restart, const std::string& restart_path) {
   // Kokkos warns without a binding policy; spread threads unless the user chose.
   setenv("OMP_PROC_BIND", "spread", 0);
   setenv("OMP_PLACES", "threads", 0);
@@ -64,7 +92,9 @@ int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const gr
   }
   int rc = 0;
   try {
-    rc = run_deck(deck, cfg);
+    rc = run_deck(deck, cfg, restart, restart_path);
+  } catch (const grainshock::InputError& e) {
+    rc = report("error", e.what(), kExitInputError);
   } catch (const grainshock::Interrupted& e) {
     rc = report("stopped", e.what(), 128 + e.signal());
   } catch (const std::bad_alloc&) {
@@ -91,6 +121,10 @@ int main(int argc, char** argv) {
   app.add_flag("--ignore-memory-limit", ignore_memory,
                "run even where the deck's memory estimate exceeds the memory available");
   app.add_flag("--overwrite", overwrite, "replace the files of an earlier run in output.dir (others are kept)");
+  std::string restart_path;
+  app.add_option("--restart", restart_path,
+                 "continue the run a checkpoint (OUTPUT_DIR/NAME.checkpoint) holds; the positional arguments are "
+                 "then overrides of its deck (e.g. problem.t_end=2e-3)");
   app.allow_extras(false);
   // Kokkos consumes its own --kokkos-* arguments first.
   std::vector<char*> app_args;
@@ -111,7 +145,14 @@ int main(int argc, char** argv) {
     std::cout << grainshock::deck_reference_markdown();
     return 0;
   }
-  if (deck_path.empty()) {
+  if (!restart_path.empty() && !deck_path.empty()) {
+    // With --restart every positional argument is an override.
+    if (deck_path.find('=') == std::string::npos)
+      return report("error", "give a deck or --restart CHECKPOINT, not both ('" + deck_path + "')", kExitInputError);
+    overrides.insert(overrides.begin(), deck_path);
+    deck_path.clear();
+  }
+  if (deck_path.empty() && restart_path.empty()) {
     std::fprintf(stderr, "grainshock: no deck given\n%s", app.help().c_str());
     return kExitInputError;
   }
@@ -121,21 +162,30 @@ int main(int argc, char** argv) {
 
   grainshock::Deck deck;
   grainshock::RunConfig cfg;
+  grainshock::Checkpoint checkpoint;
+  const bool restart = !restart_path.empty();
   try {
-    deck = grainshock::Deck::load(deck_path, overrides);
+    if (restart) {
+      checkpoint = grainshock::read_checkpoint(restart_path);
+      deck = restart_deck(restart_path, checkpoint, overrides);
+    } else {
+      deck = grainshock::Deck::load(deck_path, overrides);
+    }
     cfg = grainshock::make_run_config(deck);
   } catch (const grainshock::InputError& e) {
     return report("error", e.what(), kExitInputError);
   } catch (const std::exception& e) {
     // A deck that passed validation but still could not be read is a bug; say so.
-    return report("internal error", "while reading " + deck_path + ": " + e.what(), kExitRunError);
+    return report("internal error", "while reading " + (restart ? restart_path : deck_path) + ": " + e.what(),
+                  kExitRunError);
   }
   std::string memory_source;
   const double available = grainshock::available_host_memory(&memory_source);
   const grainshock::MemoryEstimate need = grainshock::estimate_memory(cfg);
   const std::string shortfall = grainshock::memory_shortfall(need, available, memory_source);
   if (!shortfall.empty() && !ignore_memory) return report("error", deck_path + ": mesh: " + shortfall, kExitInputError);
-  if (const auto earlier = grainshock::run_files_in(cfg.output.dir); !earlier.empty()) {
+  // A restart continues the files of its own run.
+  if (const auto earlier = grainshock::run_files_in(cfg.output.dir); !earlier.empty() && !restart) {
     if (!overwrite)
       return report("error",
                     deck_path + ": output.dir: '" + cfg.output.dir + "' holds the output of an earlier run (" +
@@ -153,5 +203,5 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) writes fail with EFBIG, which the
   // writers report, instead of the process being killed mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
-  return start_kokkos_and_run(argc, argv, deck, cfg, ignore_memory);
+  return start_kokkos_and_run(argc, argv, deck, cfg, ignore_memory, restart ? &checkpoint : nullptr, restart_path);
 }

@@ -532,6 +532,7 @@ RunConfig make_run_config(Deck& deck) {
   cfg.name = deck.string("problem.name");
   cfg.t_end = deck.real("problem.t_end");
   cfg.max_steps = deck.integer("problem.max_steps");
+  cfg.wall_time = deck.real("problem.wall_time");
   cfg.eos.gamma = deck.real("gas.gamma");
   cfg.eos.R = gas::kUniversalGasConstant / deck.real("gas.molecular_weight");
   read_mesh(deck, cfg);
@@ -566,6 +567,8 @@ RunConfig make_run_config(Deck& deck) {
   }
   cfg.output.dt = deck.real("output.dt");
   cfg.output.history_every = deck.integer("output.history_every");
+  cfg.output.checkpoint_dt = deck.real("output.checkpoint_dt");
+  cfg.output.checkpoint_every = deck.integer("output.checkpoint_every");
   cfg.output.log_every = deck.integer("output.log_every");
   cfg.output.edge_alpha = deck.real("output.edge_alpha");
   cfg.output.shock_alpha = deck.real("output.shock_alpha");

@@ -96,6 +96,8 @@ std::vector<KeySpec> build_schema() {
   s.string("problem.name", "run", "name of the run; default output basename");
   s.real("problem.t_end", "", 0, 1e300, "end time [s]", true).required = true;
   s.integer("problem.max_steps", "0", 0, 1e15, "stop after this many steps (0: no limit)");
+  s.real("problem.wall_time", "0", 0, 1e300,
+         "wall-clock seconds after which the run writes a checkpoint and stops cleanly, for batch jobs (0: no limit)");
 
   s.section("mesh", "domain and blocks", true);
   s.integer("mesh.dim", "", 1, 3, "number of space dimensions").required = true;
@@ -221,6 +223,9 @@ std::vector<KeySpec> build_schema() {
   s.string("output.basename", "", "file name stem (default: problem.name)");
   s.real("output.dt", "0", 0, 1e300, "simulated time between field outputs [s] (0: first and last only)");
   s.integer("output.history_every", "10", 1, 1e9, "steps between rows of history.csv");
+  s.real("output.checkpoint_dt", "0", 0, 1e300,
+         "simulated time between checkpoints [s] (0: none; SIGINT/SIGTERM and problem.wall_time always write one)");
+  s.integer("output.checkpoint_every", "0", 0, 1e15, "steps between checkpoints (0: none)");
   s.integer("output.log_every", "100", 1, 1e9, "steps between log lines when not on a terminal");
   s.real("output.edge_alpha", "5e-5", 0, 1,
          "volume fraction that marks a cloud edge (binN.x_min, binN.x_max; the total solids fraction for "

@@ -1,6 +1,9 @@
 #include "grainshock/driver/run_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +14,7 @@
 #include "grainshock/diagnostics/run_diagnostics.hpp"
 #include "grainshock/driver/interrupt.hpp"
 #include "grainshock/driver/stall_detector.hpp"
+#include "grainshock/io/checkpoint.hpp"
 #include "grainshock/io/durable_file.hpp"
 #include "grainshock/io/field_descriptions.hpp"
 #include "grainshock/io/hdf5_writer.hpp"
@@ -58,9 +62,22 @@ std::string seconds(double t) {
   return buf;
 }
 
+// Removes the snapshots numbered `first` and later: a continued run writes
+// them again.
+void remove_snapshots_from(const std::string& dir, const std::string& basename, int first) {
+  for (int n = first;; ++n) {
+    std::error_code ec;
+    if (!std::filesystem::remove(std::filesystem::path(dir) / snapshot_name(basename, n), ec)) break;
+  }
+}
+
 }  // namespace
 
-RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
+std::string checkpoint_path(const OutputConfig& oc) {
+  return (std::filesystem::path(oc.dir) / (oc.basename + ".checkpoint")).string();
+}
+
+RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, const RunProgress* resume) {
   const RunConfig& cfg = sim.config();
   const OutputConfig& oc = cfg.output;
   std::error_code ec;
@@ -71,19 +88,22 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
     std::fprintf(stderr, "grainshock: removed %zu temporary file(s) left in %s by an interrupted run (e.g. %s)\n",
                  stale.size(), oc.dir.c_str(), stale.front().c_str());
   const std::string base = (std::filesystem::path(oc.dir) / oc.basename).string();
-  echo_deck(base + ".deck.yaml", deck);
+  echo_deck(base + (resume ? ".restart.deck.yaml" : ".deck.yaml"), deck);
 
   RunMetadata meta{deck.resolved_yaml(), version()};
-  XdmfIndex xdmf(base + ".xdmf");
+  XdmfIndex xdmf(base + ".xdmf", resume ? resume->xdmf_entries : std::vector<std::string>{});
   auto record = [&]() { return history_row(sim, oc.edge_alpha, oc.shock_alpha).values; };
   const HistoryRow initial = history_row(sim, oc.edge_alpha, oc.shock_alpha);  // its names are the columns
   const std::vector<std::string>& columns = initial.names;
-  HistoryCsv history((std::filesystem::path(oc.dir) / "history.csv").string(), columns);
+  const std::string history_path = (std::filesystem::path(oc.dir) / "history.csv").string();
+  HistoryCsv history = resume ? HistoryCsv(history_path, resume->history_bytes) : HistoryCsv(history_path, columns);
+  if (resume) remove_snapshots_from(oc.dir, oc.basename, resume->outputs);
   write_file_durably((std::filesystem::path(oc.dir) / "history.columns.csv").string(),
                      history_column_table(columns, measured_dimensions(cfg.grid)), "history column table");
   RunSummary summary;
   summary.output_dir = oc.dir;
-  std::string last_written = "none";
+  summary.outputs = resume ? resume->outputs : 0;
+  std::string last_written = summary.outputs ? snapshot_name(oc.basename, summary.outputs - 1) : "none";
 
   // Nothing is written from a state that has not passed the admissibility check.
   auto write_output = [&]() {
@@ -95,26 +115,61 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
     last_written = name;
     ++summary.outputs;
   };
+  double next_output = resume ? resume->next_output : (oc.dt > 0 ? sim.time() + oc.dt : cfg.t_end);
+  double last_output_time = resume ? resume->last_output_time : sim.time();
+  long last_history_step = resume ? resume->last_history_step : sim.step();
+  const std::string checkpoint_file = checkpoint_path(oc);
+  // The checkpoint records the loop's progress as of now, so that the run
+  // it restarts writes what this one would have written next.
+  auto write_checkpoint_now = [&]() {
+    RunProgress p;
+    p.outputs = summary.outputs;
+    p.next_output = next_output;
+    p.last_output_time = last_output_time;
+    p.last_history_step = last_history_step;
+    p.history_bytes = history.bytes();
+    p.xdmf_entries = xdmf.entries();
+    write_checkpoint(checkpoint_file, sim, deck.resolved_yaml(), p);
+    summary.checkpoint = checkpoint_file;
+  };
+  auto restart_hint = [&]() { return "; continue with: grainshock --restart " + checkpoint_file; };
   auto stop_if_interrupted = [&]() {
-    if (const int s = pending_interrupt())
+    if (const int s = pending_interrupt()) {
+      write_checkpoint_now();
+      // The last snapshot is not part of the checkpoint's progress: a
+      // continued run replaces it with what an uninterrupted one writes.
+      write_output();
       throw Interrupted(s, "interrupted by " + signal_name(s) + " at step " + std::to_string(sim.step()) +
                                ", t = " + seconds(sim.time()) + "; the output written so far is complete (" +
                                std::to_string(summary.outputs) + " snapshot(s), the last " + last_written +
-                               ") and history.csv ends at a whole row");
+                               "), history.csv ends at a whole row, and the checkpoint is " + checkpoint_file +
+                               restart_hint());
+    }
+  };
+  double next_checkpoint = oc.checkpoint_dt > 0 ? (std::floor(sim.time() / oc.checkpoint_dt) + 1) * oc.checkpoint_dt
+                                                : 0;
+  auto checkpoint_due = [&]() {
+    bool due = oc.checkpoint_every > 0 && sim.step() % oc.checkpoint_every == 0;
+    if (oc.checkpoint_dt > 0 && sim.time() >= next_checkpoint) {
+      due = true;
+      while (next_checkpoint <= sim.time()) next_checkpoint += oc.checkpoint_dt;
+    }
+    return due;
   };
 
   const auto start = std::chrono::steady_clock::now();
   ProgressReporter progress(cfg.t_end, cfg.grid.interior_cells(), oc.log_every, stdout);
-  write_output();
-  history.append(sim.step(), sim.time(), 0.0, initial.values);
-  double next_output = oc.dt > 0 ? sim.time() + oc.dt : cfg.t_end;
-  double last_output_time = sim.time();
-  long last_history_step = sim.step();
+  if (!resume) {
+    write_output();
+    history.append(sim.step(), sim.time(), 0.0, initial.values);
+  }
   const long first_step = sim.step();
   StallDetector stall;
   double dt = 0;
+  double slowest_step = 0;
   while (sim.time() < cfg.t_end && (cfg.max_steps == 0 || sim.step() - first_step < cfg.max_steps)) {
     stop_if_interrupted();
+    const auto step_start = std::chrono::steady_clock::now();
     const double planned = sim.stable_dt();
     const double target = std::min(next_output, cfg.t_end);
     const double t0 = sim.time();
@@ -137,10 +192,34 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress) {
       last_output_time = sim.time();
       next_output += oc.dt > 0 ? oc.dt : cfg.t_end;
     }
+    if (checkpoint_due() && sim.time() < cfg.t_end) write_checkpoint_now();
     if (show_progress) progress.update(sim.step(), sim.time(), dt);
+    // Stop while one more step (twice the slowest so far) still fits.
+    const auto now = std::chrono::steady_clock::now();
+    slowest_step = std::max(slowest_step, std::chrono::duration<double>(now - step_start).count());
+    if (cfg.wall_time > 0 && sim.time() < cfg.t_end &&
+        std::chrono::duration<double>(now - start).count() + 2 * slowest_step >= cfg.wall_time) {
+      write_checkpoint_now();
+      summary.stopped_at_wall_time = true;
+      break;
+    }
   }
-  if (sim.time() != last_output_time) write_output();
-  if (last_history_step != sim.step()) history.append(sim.step(), sim.time(), dt, record());
+  if (!summary.stopped_at_wall_time) {
+    if (sim.time() != last_output_time) {
+      write_output();
+      last_output_time = sim.time();
+      // As the loop would have, had t_end been later.
+      if (oc.dt > 0)
+        while (next_output <= sim.time()) next_output += oc.dt;
+      else
+        next_output = std::numeric_limits<double>::infinity();
+    }
+    // A checkpoint at the end lets the run be extended (--restart with a
+    // later t_end); it is taken before the closing history row, which a run
+    // going on past this time would not have written.
+    if (oc.checkpoint_dt > 0 || oc.checkpoint_every > 0) write_checkpoint_now();
+    if (last_history_step != sim.step()) history.append(sim.step(), sim.time(), dt, record());
+  }
   if (show_progress) progress.finish(sim.step(), sim.time(), dt);
 
   summary.steps = sim.step() - first_step;

@@ -1,7 +1,9 @@
 #include "grainshock/driver/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "grainshock/core/error.hpp"
 #include "grainshock/diagnostics/conserved_totals.hpp"
@@ -301,6 +303,27 @@ double Simulation::advance_with_retry(double dt) {
 
 std::vector<double> Simulation::totals() const {
   return conserved_totals(fields_.U, config_.grid, geometry_, layout_.num_conserved());
+}
+
+std::vector<double> Simulation::conserved_copy() const {
+  const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.U);
+  return std::vector<double>(host.data(), host.data() + host.size());
+}
+
+void Simulation::restore(const std::vector<double>& U, double time, long step, double clipped_mass,
+                         long retried_steps) {
+  auto host = Kokkos::create_mirror_view(fields_.U);
+  if (U.size() != host.size())
+    throw std::invalid_argument("state of " + std::to_string(U.size()) + " values for fields of " +
+                                std::to_string(host.size()));
+  std::copy(U.begin(), U.end(), host.data());
+  Kokkos::deep_copy(fields_.U, host);
+  time_ = time;
+  step_ = step;
+  clipped_mass_ = clipped_mass;
+  retried_steps_ = retried_steps;
+  primitives_current_ = false;
+  rate_current_ = false;
 }
 
 }  // namespace grainshock

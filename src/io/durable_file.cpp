@@ -1,6 +1,7 @@
 #include "grainshock/io/durable_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -94,6 +95,21 @@ LineAppender::LineAppender(std::string path) : path_(std::move(path)) {
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw RunError("cannot write " + path_ + ": " + describe_write_failure(errno, 0, directory_of(path_)));
+}
+
+LineAppender::LineAppender(std::string path, long long keep_bytes) : path_(std::move(path)) {
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0)
+    throw RunError("cannot reopen " + path_ + " to continue it: " + describe_write_failure(errno, 0, directory_of(path_)));
+  struct stat st;
+  if (::fstat(fd_, &st) != 0 || st.st_size < keep_bytes)
+    throw RunError(path_ + " is shorter (" + std::to_string(::fstat(fd_, &st) == 0 ? st.st_size : 0) +
+                   " bytes) than when the checkpoint was written (" + std::to_string(keep_bytes) +
+                   " bytes): it was changed since; restore it or start the run afresh");
+  if (::ftruncate(fd_, keep_bytes) != 0)
+    throw RunError("cannot cut " + path_ + " back to the checkpoint: " +
+                   describe_write_failure(errno, 0, directory_of(path_)));
+  size_ = keep_bytes;
 }
 
 LineAppender::~LineAppender() {

@@ -4,6 +4,8 @@
 
 #include <hdf5.h>
 
+#include "hdf5_util.hpp"
+
 #include <cstdio>
 #include <vector>
 
@@ -13,83 +15,11 @@
 
 namespace grainshock {
 
+using namespace h5;
+
 namespace {
 
-// Closes an HDF5 handle on scope exit.
-struct H5Handle {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~H5Handle() {
-    if (id >= 0) close(id);
-  }
-};
-
-void check(herr_t status, const std::string& what, const std::string& path) {
-  if (status < 0) throw RunError("HDF5: cannot write " + what + " to " + path);
-}
-
-void write_string_attribute(hid_t obj, const char* name, const std::string& value, const std::string& path);
-
-void describe(hid_t obj, const Described& what, const std::string& path) {
-  write_string_attribute(obj, "units", what.units, path);
-  write_string_attribute(obj, "description", what.description, path);
-}
-
-void write_dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, const double* data,
-                   const Described& what, const std::string& path) {
-  H5Handle space{H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose};
-  H5Handle set{H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose};
-  if (set.id < 0) throw RunError("HDF5: cannot create dataset " + name + " in " + path);
-  check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name, path);
-  describe(set.id, what, path);
-}
-
-void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const Described& what,
-                       const std::string& path) {
-  const hsize_t n = data.size();
-  H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
-  H5Handle set{H5Dcreate2(parent, name.c_str(), H5T_STD_I32LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose};
-  if (set.id < 0) throw RunError("HDF5: cannot create dataset " + name + " in " + path);
-  check(H5Dwrite(set.id, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name, path);
-  describe(set.id, what, path);
-}
-
-template <class T>
-void write_attribute(hid_t obj, const char* name, hid_t file_type, hid_t mem_type, const T* values, hsize_t n,
-                     const std::string& path) {
-  H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
-  H5Handle attr{H5Acreate2(obj, name, file_type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-  if (attr.id < 0) throw RunError(std::string("HDF5: cannot create attribute ") + name + " in " + path);
-  check(H5Awrite(attr.id, mem_type, values), name, path);
-}
-
 constexpr size_t kMaxAttributeBytes = 60000;
-
-void write_string_dataset(hid_t parent, const char* name, const std::string& value, const Described& what,
-                          const std::string& path) {
-  H5Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
-  check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name, path);
-  check(H5Tset_strpad(type.id, H5T_STR_NULLTERM), name, path);
-  H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-  H5Handle set{H5Dcreate2(parent, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
-  if (set.id < 0) throw RunError(std::string("HDF5: cannot create dataset ") + name + " in " + path);
-  check(H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? "" : value.c_str()), name, path);
-  describe(set.id, what, path);
-}
-
-void write_string_attribute(hid_t obj, const char* name, const std::string& value, const std::string& path) {
-  H5Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
-  check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name, path);
-  check(H5Tset_strpad(type.id, H5T_STR_NULLTERM), name, path);
-  H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-  H5Handle attr{H5Acreate2(obj, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-  if (attr.id < 0) throw RunError(std::string("HDF5: cannot create attribute ") + name + " in " + path);
-  check(H5Awrite(attr.id, type.id, value.empty() ? "" : value.c_str()), name, path);
-}
-
-hid_t make_group(hid_t file, const char* name) { return H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT); }
 
 void write_blocks(hid_t file, const BlockGrid& g, const std::string& path) {
   const int nb = g.num_blocks();
@@ -156,46 +86,31 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
   // unsafe to exit with; building the file in memory keeps the disk away from
   // HDF5 entirely, and the bytes are written (and every failure caught) by
   // write_file_durably.
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const BlockGrid& g = snap.grid;
   const size_t field_bytes = snap.names.size() * snap.values.at(0).size() * sizeof(double);
-  std::vector<char> image;
-  {
-    H5Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
-    check(H5Pset_fapl_core(fapl.id, field_bytes + (1u << 20), 0), "the in-memory file driver", path);
-    H5Handle file{H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id), H5Fclose};
-    if (file.id < 0) throw RunError("HDF5: cannot create the in-memory image of " + path);
+  const std::vector<char> image = file_image(path, field_bytes, [&](hid_t file) {
     const int64_t step = snap.step;
     const int dim = g.dim;
     const int cells[3] = {g.cells[0], g.cells[1], g.cells[2]};
-    write_attribute(file.id, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &snap.time, 1, path);
-    write_attribute(file.id, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, 1, path);
-    write_attribute(file.id, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, &dim, 1, path);
-    write_attribute(file.id, "block_cells", H5T_STD_I32LE, H5T_NATIVE_INT, cells, 3, path);
+    write_attribute(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &snap.time, 1, path);
+    write_attribute(file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, 1, path);
+    write_attribute(file, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, &dim, 1, path);
+    write_attribute(file, "block_cells", H5T_STD_I32LE, H5T_NATIVE_INT, cells, 3, path);
     // Attributes hold at most 64 kB: the deck always goes in a dataset, and
     // also in the attribute where it fits (older readers look there).
-    write_string_dataset(file.id, "deck", meta.deck_yaml, {"", "the resolved deck of the run (YAML)"}, path);
-    if (meta.deck_yaml.size() < kMaxAttributeBytes) write_string_attribute(file.id, "deck", meta.deck_yaml, path);
-    write_string_attribute(file.id, "version", meta.version, path);
-    write_string_attribute(file.id, "geometry", geometry_name(snap.grid.geometry), path);
-    write_blocks(file.id, g, path);
-    H5Handle fields{make_group(file.id, "fields"), H5Gclose};
+    write_string_dataset(file, "deck", meta.deck_yaml, {"", "the resolved deck of the run (YAML)"}, path);
+    if (meta.deck_yaml.size() < kMaxAttributeBytes) write_string_attribute(file, "deck", meta.deck_yaml, path);
+    write_string_attribute(file, "version", meta.version, path);
+    write_string_attribute(file, "geometry", geometry_name(snap.grid.geometry), path);
+    write_blocks(file, g, path);
+    H5Handle fields{make_group(file, "fields"), H5Gclose};
     if (fields.id < 0) throw RunError("HDF5: cannot create /fields in " + path);
     const std::vector<hsize_t> dims = {static_cast<hsize_t>(g.num_blocks()), static_cast<hsize_t>(g.cells[2]),
                                        static_cast<hsize_t>(g.cells[1]), static_cast<hsize_t>(g.cells[0])};
     for (size_t f = 0; f < snap.names.size(); ++f)
       write_dataset(fields.id, snap.names[f], dims, snap.values[f].data(), describe_field(snap.names[f]), path);
-    write_bins(file.id, snap, path);
-    check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), "the file image", path);
-    const ssize_t size = H5Fget_file_image(file.id, nullptr, 0);
-    if (size <= 0) throw RunError("HDF5: cannot size the file image of " + path);
-    image.resize(static_cast<size_t>(size));
-    if (H5Fget_file_image(file.id, image.data(), image.size()) != size)
-      throw RunError("HDF5: cannot copy the file image of " + path);
-    const herr_t closed = H5Fclose(file.id);
-    file.id = -1;
-    check(closed, "the file image (close)", path);
-  }
+    write_bins(file, snap, path);
+  });
   write_file_durably(path, image.data(), image.size(), "snapshot");
 }
 

@@ -23,6 +23,8 @@ struct OutputConfig {
   std::string basename = "run";
   double dt = 0;
   long history_every = 10;
+  double checkpoint_dt = 0;   // simulated time between checkpoints (0: none)
+  long checkpoint_every = 0;  // steps between checkpoints (0: none)
   long log_every = 100;
   double edge_alpha = 5e-5;  // volume fraction marking a cloud edge
   double shock_alpha = 0;    // total solids fraction marking the granular shock front (0: not tracked)
@@ -49,6 +51,7 @@ struct RunConfig {
   std::string name;
   double t_end = 0;
   long max_steps = 0;
+  double wall_time = 0;  // wall-clock seconds before a clean stop with a checkpoint (0: none)
   BlockGrid grid;
   BoundarySet boundary;
   MixturePrimitive inflow[6];  // per face 2*d + side, used where boundary is inflow

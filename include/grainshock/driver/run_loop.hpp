@@ -8,6 +8,8 @@
 
 namespace grainshock {
 
+struct RunProgress;
+
 struct RunSummary {
   long steps = 0;
   double time = 0;
@@ -15,8 +17,17 @@ struct RunSummary {
   double wall_seconds = 0;
   double cell_updates_per_second = 0;
   std::string output_dir;
+  std::string checkpoint;          // the last checkpoint written ("" if none)
+  bool stopped_at_wall_time = false;
 };
 
-RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress = true);
+// The checkpoint file of a run's output.
+std::string checkpoint_path(const OutputConfig& oc);
+
+// `resume`: the run loop's progress from a checkpoint whose state `sim`
+// already holds; the run then goes on as if it had never stopped (history.csv
+// cut back to the checkpoint, later snapshots replaced).
+RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress = true,
+                      const RunProgress* resume = nullptr);
 
 }  // namespace grainshock

@@ -52,6 +52,13 @@ class Simulation {
   // per unit area/length of the inactive dimensions].
   double clipped_mass() const { return clipped_mass_; }
 
+  // A host copy of U (block, component, k, j, i), ghosts included.
+  std::vector<double> conserved_copy() const;
+  // Continues from a saved state: U as conserved_copy() gave it, the time,
+  // the step and the run's counters. Throws std::invalid_argument on a size
+  // that does not match this run's fields.
+  void restore(const std::vector<double>& U, double time, long step, double clipped_mass, long retried_steps);
+
  private:
   bool granular() const { return layout_.nbins > 0; }
   void fill_ghosts_and_primitives();

@@ -27,6 +27,10 @@ std::string describe_write_failure(int err, size_t needed, const std::string& di
 class LineAppender {
  public:
   explicit LineAppender(std::string path);  // creates or truncates
+  // Reopens an existing file, cut back to its first `keep_bytes` bytes (a
+  // run continued from a checkpoint); RunError where it is shorter.
+  LineAppender(std::string path, long long keep_bytes);
+  long long size() const { return size_; }
   ~LineAppender();
   LineAppender(const LineAppender&) = delete;
   LineAppender& operator=(const LineAppender&) = delete;

@@ -26,7 +26,9 @@ namespace grainshock {
 
 class XdmfIndex {
  public:
-  explicit XdmfIndex(std::string path) : path_(std::move(path)) {}
+  explicit XdmfIndex(std::string path, std::vector<std::string> entries = {})
+      : path_(std::move(path)), entries_(std::move(entries)) {}
+  const std::vector<std::string>& entries() const { return entries_; }
   // `h5_name`: file name relative to the XDMF file's directory.
   void add(const std::string& h5_name, const Snapshot& snap);
 

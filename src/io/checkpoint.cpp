@@ -1,0 +1,165 @@
+#include "grainshock/io/checkpoint.hpp"
+
+#include <hdf5.h>
+
+#include <filesystem>
+
+#include "grainshock/core/error.hpp"
+#include "grainshock/core/version.hpp"
+#include "grainshock/io/durable_file.hpp"
+#include "hdf5_util.hpp"
+
+namespace grainshock {
+
+using namespace h5;
+
+namespace {
+
+constexpr const char* kFormat = "grainshock checkpoint 1";
+// XDMF entries are joined with this line (it cannot occur in XML text).
+constexpr const char* kEntrySeparator = "\n\x1e\n";
+
+std::string join_entries(const std::vector<std::string>& entries) {
+  std::string s;
+  for (size_t n = 0; n < entries.size(); ++n) s += (n ? kEntrySeparator : "") + entries[n];
+  return s;
+}
+
+std::vector<std::string> split_entries(const std::string& s) {
+  std::vector<std::string> out;
+  if (s.empty()) return out;
+  const std::string sep = kEntrySeparator;
+  size_t start = 0;
+  for (;;) {
+    const size_t at = s.find(sep, start);
+    out.push_back(s.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) break;
+    start = at + sep.size();
+  }
+  return out;
+}
+
+// The blocks of the current (one-level) mesh as tree leaves.
+void block_locations(const BlockGrid& g, std::vector<int>& level, std::vector<std::int64_t>& loc) {
+  for (int b = 0; b < g.num_blocks(); ++b) {
+    int bc[3];
+    g.block_coords(b, bc);
+    level.push_back(0);
+    for (int d = 0; d < 3; ++d) loc.push_back(bc[d]);
+  }
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, Simulation& sim, const std::string& deck_yaml,
+                      const RunProgress& progress) {
+  const std::vector<double> U = sim.conserved_copy();
+  const auto& Uv = sim.fields().U;
+  const std::vector<hsize_t> dims = {Uv.extent(0), Uv.extent(1), Uv.extent(2), Uv.extent(3), Uv.extent(4)};
+  std::vector<int> level;
+  std::vector<std::int64_t> loc;
+  block_locations(sim.grid(), level, loc);
+  const std::vector<char> image = file_image(path, U.size() * sizeof(double), [&](hid_t file) {
+    write_string_attribute(file, "format", kFormat, path);
+    write_string_attribute(file, "version", version(), path);
+    const double time = sim.time(), clipped = sim.clipped_mass();
+    const std::int64_t step = sim.step(), retried = sim.retried_steps();
+    write_attribute(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time, 1, path);
+    write_attribute(file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, 1, path);
+    write_attribute(file, "clipped_mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &clipped, 1, path);
+    write_attribute(file, "retried_steps", H5T_STD_I64LE, H5T_NATIVE_INT64, &retried, 1, path);
+    const std::int64_t outputs = progress.outputs, last_history = progress.last_history_step,
+                       history_bytes = progress.history_bytes;
+    write_attribute(file, "outputs", H5T_STD_I64LE, H5T_NATIVE_INT64, &outputs, 1, path);
+    write_attribute(file, "next_output", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &progress.next_output, 1, path);
+    write_attribute(file, "last_output_time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &progress.last_output_time, 1,
+                    path);
+    write_attribute(file, "last_history_step", H5T_STD_I64LE, H5T_NATIVE_INT64, &last_history, 1, path);
+    write_attribute(file, "history_bytes", H5T_STD_I64LE, H5T_NATIVE_INT64, &history_bytes, 1, path);
+    write_string_dataset(file, "deck", deck_yaml, {"", "the resolved deck of the run (YAML)"}, path);
+    write_string_dataset(file, "xdmf", join_entries(progress.xdmf_entries),
+                         {"", "XDMF index entries of the snapshots written so far"}, path);
+    H5Handle tree{make_group(file, "tree"), H5Gclose};
+    if (tree.id < 0) throw_create_failure("/tree", path);
+    write_int_dataset(tree.id, "level", level, {"1", "refinement level of each block"}, path);
+    write_int64_dataset(tree.id, "location", loc, {"1", "logical location (x, y, z) of each block on its level"},
+                        path);
+    H5Handle state{make_group(file, "state"), H5Gclose};
+    if (state.id < 0) throw_create_failure("/state", path);
+    write_dataset(state.id, "U", dims, U.data(), {"", "conserved variables (block, component, k, j, i), ghosts included"},
+                  path);
+  });
+  write_file_durably(path, image.data(), image.size(), "checkpoint");
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  auto fail = [&](const std::string& why) -> void { throw InputError(path, "", why); };
+  if (!std::filesystem::is_regular_file(path)) fail("no such checkpoint file");
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5Handle file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (file.id < 0) fail("not a readable HDF5 file (truncated or damaged?); restart from an earlier checkpoint");
+  Checkpoint c;
+  const std::string format = read_string_attribute(file.id, "format", fail);
+  if (format != kFormat) fail("not a grainshock checkpoint (format '" + format + "', expected '" + kFormat + "')");
+  c.version = read_string_attribute(file.id, "version", fail);
+  if (c.version != version())
+    fail("written by grainshock " + c.version + ", this is " + version() +
+         "; a checkpoint restarts only with the version that wrote it");
+  c.time = read_double_attribute(file.id, "time", fail);
+  c.step = read_int64_attribute(file.id, "step", fail);
+  c.clipped_mass = read_double_attribute(file.id, "clipped_mass", fail);
+  c.retried_steps = read_int64_attribute(file.id, "retried_steps", fail);
+  c.progress.outputs = static_cast<int>(read_int64_attribute(file.id, "outputs", fail));
+  c.progress.next_output = read_double_attribute(file.id, "next_output", fail);
+  c.progress.last_output_time = read_double_attribute(file.id, "last_output_time", fail);
+  c.progress.last_history_step = read_int64_attribute(file.id, "last_history_step", fail);
+  c.progress.history_bytes = read_int64_attribute(file.id, "history_bytes", fail);
+  c.deck_yaml = read_string_dataset(file.id, "deck", fail);
+  c.progress.xdmf_entries = split_entries(read_string_dataset(file.id, "xdmf", fail));
+  if (H5Lexists(file.id, "state", H5P_DEFAULT) <= 0 || H5Lexists(file.id, "tree", H5P_DEFAULT) <= 0)
+    fail("incomplete checkpoint: no /state or /tree");
+  H5Handle state{H5Gopen2(file.id, "state", H5P_DEFAULT), H5Gclose};
+  H5Handle set{H5Dopen2(state.id, "U", H5P_DEFAULT), H5Dclose};
+  if (set.id < 0) fail("incomplete checkpoint: no /state/U");
+  H5Handle space{H5Dget_space(set.id), H5Sclose};
+  hsize_t dims[5] = {0, 0, 0, 0, 0};
+  if (H5Sget_simple_extent_ndims(space.id) != 5 || H5Sget_simple_extent_dims(space.id, dims, nullptr) != 5)
+    fail("/state/U is not a 5-dimensional array");
+  size_t n = 1;
+  for (int d = 0; d < 5; ++d) n *= (c.extents[d] = static_cast<std::int64_t>(dims[d]));
+  c.U = read_double_dataset(state.id, "U", n, fail);
+  H5Handle tree{H5Gopen2(file.id, "tree", H5P_DEFAULT), H5Gclose};
+  const size_t nb = static_cast<size_t>(c.extents[0]);
+  const auto level = read_int64_dataset(tree.id, "level", nb, fail);
+  const auto loc = read_int64_dataset(tree.id, "location", 3 * nb, fail);
+  for (size_t b = 0; b < nb; ++b) {
+    c.level.push_back(static_cast<int>(level[b]));
+    c.location.push_back({loc[3 * b], loc[3 * b + 1], loc[3 * b + 2]});
+  }
+  return c;
+}
+
+void restore_checkpoint(Simulation& sim, const Checkpoint& c, const std::string& path) {
+  const auto& U = sim.fields().U;
+  const std::array<std::int64_t, 5> run = {static_cast<std::int64_t>(U.extent(0)), static_cast<std::int64_t>(U.extent(1)),
+                                           static_cast<std::int64_t>(U.extent(2)), static_cast<std::int64_t>(U.extent(3)),
+                                           static_cast<std::int64_t>(U.extent(4))};
+  std::vector<int> level;
+  std::vector<std::int64_t> loc;
+  block_locations(sim.grid(), level, loc);
+  bool same_tree = level == c.level;
+  for (size_t b = 0; same_tree && b < c.location.size(); ++b)
+    for (int d = 0; d < 3; ++d) same_tree = same_tree && c.location[b][d] == loc[3 * b + d];
+  if (run != c.extents || !same_tree)
+    throw InputError(path, "mesh",
+                     "the checkpoint holds " + std::to_string(c.extents[0]) + " blocks of " +
+                         std::to_string(c.extents[1]) + " variables on " + std::to_string(c.extents[4]) + "x" +
+                         std::to_string(c.extents[3]) + "x" + std::to_string(c.extents[2]) +
+                         " cells (with ghosts), the deck asks for " + std::to_string(run[0]) + " of " +
+                         std::to_string(run[1]) + " on " + std::to_string(run[4]) + "x" + std::to_string(run[3]) +
+                         "x" + std::to_string(run[2]) +
+                         ": a restart cannot change the mesh or the bins (drop those overrides)");
+  sim.restore(c.U, c.time, c.step, c.clipped_mass, c.retried_steps);
+}
+
+}  // namespace grainshock

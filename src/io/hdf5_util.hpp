@@ -1,0 +1,64 @@
+#pragma once
+// HDF5 helpers shared by the snapshot and checkpoint writers and readers
+// (internal to src/io: HDF5 stays a private dependency). Files are built as
+// in-memory images and put on disk by write_file_durably, so HDF5 never
+// touches the disk on the write path.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "grainshock/io/field_descriptions.hpp"
+
+namespace grainshock::h5 {
+
+// Closes an HDF5 handle on scope exit.
+struct H5Handle {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  ~H5Handle() {
+    if (id >= 0) close(id);
+  }
+};
+
+void check(herr_t status, const std::string& what, const std::string& path);
+hid_t make_group(hid_t file, const char* name);
+void write_string_attribute(hid_t obj, const char* name, const std::string& value, const std::string& path);
+void describe(hid_t obj, const Described& what, const std::string& path);
+void write_dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, const double* data,
+                   const Described& what, const std::string& path);
+void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const Described& what,
+                       const std::string& path);
+void write_int64_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data,
+                         const Described& what, const std::string& path);
+void write_string_dataset(hid_t parent, const char* name, const std::string& value, const Described& what,
+                          const std::string& path);
+
+[[noreturn]] void throw_create_failure(const std::string& what, const std::string& path);
+
+template <class T>
+void write_attribute(hid_t obj, const char* name, hid_t file_type, hid_t mem_type, const T* values, hsize_t n,
+                     const std::string& path) {
+  H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
+  H5Handle attr{H5Acreate2(obj, name, file_type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  if (attr.id < 0) throw_create_failure(std::string("attribute ") + name, path);
+  check(H5Awrite(attr.id, mem_type, values), name, path);
+}
+
+// The bytes of an HDF5 file that `fill` writes into (a file handle), sized
+// for about `payload_bytes` of data. `path` only names it in messages.
+std::vector<char> file_image(const std::string& path, size_t payload_bytes, const std::function<void(hid_t)>& fill);
+
+// Readers: each throws `fail(message)` naming what is missing or malformed.
+using Failure = std::function<void(const std::string&)>;
+double read_double_attribute(hid_t obj, const char* name, const Failure& fail);
+std::int64_t read_int64_attribute(hid_t obj, const char* name, const Failure& fail);
+std::string read_string_attribute(hid_t obj, const char* name, const Failure& fail);
+std::string read_string_dataset(hid_t parent, const char* name, const Failure& fail);
+// A dataset of `expected` values (any shape); fails on another size.
+std::vector<double> read_double_dataset(hid_t parent, const char* name, size_t expected, const Failure& fail);
+std::vector<std::int64_t> read_int64_dataset(hid_t parent, const char* name, size_t expected, const Failure& fail);
+
+}  // namespace grainshock::h5
