@@ -358,3 +358,47 @@ TEST(GranularScenes, DenseCurtainBinsMoveTogetherExceptTail) {
   EXPECT_GT(at(r400, "bin1.x_min"), at(r400, "bin2.x_min") + 2.0e-3);
   EXPECT_GT(at(r400, "bin2.x_min"), at(r400, "bin3.x_min") + 2.0e-3);
 }
+
+// Packed-bed stability with the dense-packing terms (PHYSICS.md asks for a
+// case): the HO16 dense tube (inputs/dense_tube_ho16.yaml) at 600 cells to
+// 10 us. The driver gas compacts the alpha 0.4 bed against its packing limit
+// (0.65). With F the bed stays below it (max alpha 0.641) and the run gets
+// there in ~700 steps; without F the compaction front overshoots past the
+// limit (0.70-0.74), the bin velocity rings at +-300 m/s and the step
+// collapses to 1e-17 s within 1.4 us (G off) or 2.3 us (G on) at 1200 cells,
+// and within 10 us at 600. At 300 cells F off with G off still gets through
+// (alpha 0.6405): G without F is the more fragile combination. At 1200
+// cells the full 100 us run with F takes 23 000 steps.
+TEST(GranularScenes, DenseTubeStaysBelowPackingOnlyWithTheDensePackingFlux) {
+  auto run = [](bool F, bool G, double& alpha_max_seen) {
+    gs::Deck deck = gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/dense_tube_ho16.yaml",
+                                   {"mesh.cells=[600]", "problem.t_end=1.0e-5",
+                                    std::string("granular.dense_packing.dissipation=") + (F ? "true" : "false"),
+                                    std::string("granular.dense_packing.modification=") + (G ? "true" : "false")});
+    gs::Simulation sim(gs::make_run_config(deck));
+    alpha_max_seen = 0;
+    try {
+      while (sim.time() < 1.0e-5 * (1 - 1e-12) && sim.step() < 3000) {
+        sim.advance_with_retry(std::min(sim.stable_dt(), 1.0e-5 - sim.time()));
+        const auto s = gs::take_snapshot(sim);
+        const auto& a = gs::testing::field_values(s, "bin1.alpha");
+        alpha_max_seen = std::max(alpha_max_seen, *std::max_element(a.begin(), a.end()));
+      }
+    } catch (const std::exception&) {
+      return -1.0;  // stopped non-physical
+    }
+    return sim.time();
+  };
+  double a_on = 0, a_off = 0, a_off_g = 0;
+  const double t_on = run(true, true, a_on), t_off = run(false, false, a_off), t_off_g = run(false, true, a_off_g);
+  std::printf("dense tube to 10 us: F on: t %.3e, max alpha %.4f; F off: t %.3e, max alpha %.4f; F off G on: t %.3e, "
+              "max alpha %.4f\n",
+              t_on, a_on, t_off, a_off, t_off_g, a_off_g);
+  EXPECT_GE(t_on, 1.0e-5 * (1 - 1e-12));
+  EXPECT_LT(a_on, 0.65);
+  EXPECT_GT(a_on, 0.55);  // the bed really was compacted towards packing
+  for (const auto& [t, a] : {std::pair{t_off, a_off}, std::pair{t_off_g, a_off_g}}) {
+    EXPECT_LT(t, 1.0e-5 * 0.9);  // stalled or stopped
+    EXPECT_GT(a, 0.65);          // past the packing limit
+  }
+}
