@@ -49,6 +49,19 @@ KOKKOS_INLINE_FUNCTION double radial_shell_volume(GeometryKind g, double r0, dou
   }
 }
 
+// Volume centroid along r of the shell [r0, r1] (r0 < r1): the r at which a
+// field linear in r takes its shell mean. A shell below the axis (r1 <= 0, a
+// ghost mirroring one above) has the mirrored centroid.
+KOKKOS_INLINE_FUNCTION double radial_centroid(GeometryKind g, double r0, double r1) {
+  if (r1 <= 0.0) return -radial_centroid(g, -r1, -r0);
+  switch (g) {
+    case GeometryKind::Cartesian: return 0.5 * (r0 + r1);
+    case GeometryKind::Spherical:
+      return 0.75 * (r0 + r1) * (r0 * r0 + r1 * r1) / (r0 * r0 + r0 * r1 + r1 * r1);
+    default: return (2.0 / 3.0) * (r0 * r0 + r0 * r1 + r1 * r1) / (r0 + r1);
+  }
+}
+
 // Radial volume of the cell with global index `i` along x (cells across
 // the axis, r < 0, mirror the cells they copy, so it stays positive).
 inline double radial_cell_volume(const BlockGrid& g, long long i) {
