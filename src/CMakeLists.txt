@@ -5,6 +5,7 @@ add_library(grainshock_lib STATIC
   core/kokkos_arguments.cpp
   core/progress.cpp
   diagnostics/conserved_totals.cpp
+  diagnostics/lifting_height.cpp
   diagnostics/run_diagnostics.cpp
   driver/banner.cpp
   driver/interrupt.cpp

@@ -571,6 +571,13 @@ RunConfig make_run_config(Deck& deck) {
   cfg.output.checkpoint_every = deck.integer("output.checkpoint_every");
   cfg.output.log_every = deck.integer("output.log_every");
   cfg.output.edge_alpha = deck.real("output.edge_alpha");
+  cfg.output.lifting = deck.has("output.lifting");
+  if (cfg.output.lifting) {
+    if (cfg.grid.dim < 2 || cfg.granular.bins.n == 0)
+      deck.fail("output.lifting", "needs a 2D or 3D mesh with particle bins (heights are along y)");
+    cfg.output.lifting_layer_top = deck.real("output.lifting.layer_top");
+    cfg.output.lifting_shock_fraction = deck.real("output.lifting.shock_fraction");
+  }
   cfg.output.shock_alpha = deck.real("output.shock_alpha");
   check_output_name(deck, "problem.name", cfg.name);
   if (cfg.output.basename != cfg.name) check_output_name(deck, "output.basename", cfg.output.basename);

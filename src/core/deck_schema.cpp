@@ -223,6 +223,11 @@ std::vector<KeySpec> build_schema() {
   s.string("output.basename", "", "file name stem (default: problem.name)");
   s.real("output.dt", "0", 0, 1e300, "simulated time between field outputs [s] (0: first and last only)");
   s.integer("output.history_every", "10", 1, 1e9, "steps between rows of history.csv");
+  s.section("output.lifting", "dust-lifting heights per output time (2D/3D with bins): NAME.lifting.NNNNN.csv")
+      .only_if_given = true;
+  s.real("output.lifting.layer_top", "", -1e300, 1e300, "initial top of the dust layer along y [m]").required = true;
+  s.real("output.lifting.shock_fraction", "0.05", 0, 1e3,
+         "the gas shock is the largest x where p exceeds the initial background pressure by this fraction");
   s.real("output.checkpoint_dt", "0", 0, 1e300,
          "simulated time between checkpoints [s] (0: none; SIGINT/SIGTERM and problem.wall_time always write one)");
   s.integer("output.checkpoint_every", "0", 0, 1e15, "steps between checkpoints (0: none)");

@@ -11,6 +11,7 @@
 #include "grainshock/core/error.hpp"
 #include "grainshock/core/progress.hpp"
 #include "grainshock/core/version.hpp"
+#include "grainshock/diagnostics/lifting_height.hpp"
 #include "grainshock/diagnostics/run_diagnostics.hpp"
 #include "grainshock/driver/interrupt.hpp"
 #include "grainshock/driver/stall_detector.hpp"
@@ -62,11 +63,18 @@ std::string seconds(double t) {
   return buf;
 }
 
-// Removes the snapshots numbered `first` and later: a continued run writes
-// them again.
+std::string lifting_name(const std::string& base, int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, ".lifting.%05d.csv", index);
+  return base + buf;
+}
+
+// Removes the snapshots (and their lifting tables) numbered `first` and
+// later: a continued run writes them again.
 void remove_snapshots_from(const std::string& dir, const std::string& basename, int first) {
   for (int n = first;; ++n) {
     std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(dir) / lifting_name(basename, n), ec);
     if (!std::filesystem::remove(std::filesystem::path(dir) / snapshot_name(basename, n), ec)) break;
   }
 }
@@ -111,6 +119,16 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     const Snapshot snap = take_snapshot(sim);
     const std::string name = snapshot_name(oc.basename, summary.outputs);
     write_hdf5_snapshot((std::filesystem::path(oc.dir) / name).string(), snap, meta);
+    if (oc.lifting) {
+      LiftingSettings ls;
+      ls.layer_top = oc.lifting_layer_top;
+      ls.edge_alpha = oc.edge_alpha;
+      ls.ambient_pressure = cfg.initial.background.gas.p;
+      ls.shock_fraction = oc.lifting_shock_fraction;
+      write_file_durably((std::filesystem::path(oc.dir) / lifting_name(oc.basename, summary.outputs)).string(),
+                         lifting_csv_header(cfg.granular.names) + lifting_csv_rows(lifting_profile(snap, ls)),
+                         "lifting-height table");
+    }
     xdmf.add(name, snap);
     last_written = name;
     ++summary.outputs;

@@ -28,7 +28,7 @@ std::string timestamp() {
 }
 
 bool is_run_file(const std::string& name) {
-  static const std::regex pattern(R"(history\.csv|history\.columns\.csv|.+\.xdmf|.+\.deck\.yaml|.+\.[0-9]{5}\.h5|.+\.checkpoint)");
+  static const std::regex pattern(R"(history\.csv|history\.columns\.csv|.+\.xdmf|.+\.deck\.yaml|.+\.[0-9]{5}\.h5|.+\.lifting\.[0-9]{5}\.csv|.+\.checkpoint)");
   return std::regex_match(name, pattern);
 }
 

@@ -28,6 +28,8 @@ struct OutputConfig {
   long log_every = 100;
   double edge_alpha = 5e-5;  // volume fraction marking a cloud edge
   double shock_alpha = 0;    // total solids fraction marking the granular shock front (0: not tracked)
+  bool lifting = false;      // write lifting-height CSVs with each snapshot
+  double lifting_layer_top = 0, lifting_shock_fraction = 0.05;
 };
 
 // The granular model of a run; bins.n == 0 means gas only.
