@@ -194,6 +194,7 @@ void read_granular(const Deck& deck, RunConfig& cfg) {
     g.bins.mat[l].cv = b["cv"].as<double>();
     const std::string name = b["name"] ? b["name"].as<std::string>() : std::string();
     g.names.push_back(name.empty() ? "bin" + std::to_string(l + 1) : name);
+    g.kinds.push_back(b["kind"] ? b["kind"].as<std::string>() : std::string("unmarked"));
   }
   g.alpha_max_single = deck.real("granular.alpha_max_single");
   g.rdf = deck.string("granular.radial_distribution") == "lebowitz" ? granular::RdfModel::Lebowitz

@@ -141,6 +141,9 @@ std::vector<KeySpec> build_schema() {
   s.real("granular.bins[].density", "", 0, 1e6, "grain material density [kg/m^3]", true).required = true;
   s.real("granular.bins[].restitution", "0.9", 0, 1, "coefficient of restitution e");
   s.real("granular.bins[].cv", "1000", 0, 1e6, "specific heat of the grain material [J/(kg K)]", true);
+  s.choice("granular.bins[].kind", "unmarked", {"unmarked", "coal", "rock"},
+           "coal (combustible) or rock (incombustible): with output.lifting, history.csv gets tic_lifted, the "
+           "rock share of the marked dust above the layer top");
   s.real("granular.alpha_max_single", "0.65", 0, 1, "packing limit of one size (Yu-Standish mixes it)", true);
   s.choice("granular.radial_distribution", "lebowitz", {"lebowitz", "carnahan_starling"},
            "radial distribution function g0");

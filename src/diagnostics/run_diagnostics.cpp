@@ -47,6 +47,28 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
     row.names.insert(row.names.end(), {"granular_shock_radius", "contact_radius"});
     row.values.insert(row.values.end(), {r[f] > -1e299 ? r[f] : nan, r[f + 1] > -1e299 ? -r[f + 1] : nan});
   }
+  const RunConfig& cfg = sim.config();
+  if (v.nbins > 0 && cfg.output.lifting) {
+    std::vector<double> lifted(v.nbins, 0.0);
+    Kokkos::parallel_reduce("diagnostics::lifted_mass", interior_cells(g),
+                            LiftedMassKernel{sim.fields().U, g, sim.geometry(), v, cfg.output.lifting_layer_top, v.nbins},
+                            lifted.data());
+    double rock = 0, marked = 0;
+    bool any_marked = false;
+    for (int l = 0; l < v.nbins; ++l) {
+      row.names.push_back("bin" + std::to_string(l + 1) + ".lifted_mass");
+      row.values.push_back(lifted[l]);
+      const std::string& kind = cfg.granular.kinds.at(l);
+      if (kind == "unmarked") continue;
+      any_marked = true;
+      marked += lifted[l];
+      if (kind == "rock") rock += lifted[l];
+    }
+    if (any_marked) {
+      row.names.push_back("tic_lifted");
+      row.values.push_back(marked > 0 ? rock / marked : nan);
+    }
+  }
   if (v.nbins > 0) {
     row.names.push_back("solid.clipped_mass");
     row.values.push_back(sim.clipped_mass());

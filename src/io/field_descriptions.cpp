@@ -65,6 +65,9 @@ Described describe_history_column(const std::string& name, int dim) {
       {"contact_radius",
        {"m", "smallest x (radius) where the total solids fraction exceeds output.edge_alpha: where the driving gas "
              "meets the particles (nan: nowhere)"}},
+      {"tic_lifted",
+       {"1", "total incombustible content of the dust above output.lifting.layer_top: rock mass / (rock + coal) "
+             "mass of the bins marked kind rock or coal (nan: none lifted)"}},
   };
   static const std::map<std::string, Described> totals = {
       {"mass", {"kg", "total mass of gas and particles"}},
@@ -79,6 +82,7 @@ Described describe_history_column(const std::string& name, int dim) {
       {"u_mean", {"m/s", "mass-weighted mean x velocity of the bin"}},
       {"x_min", {"m", "smallest x where the bin's volume fraction exceeds output.edge_alpha (nan: nowhere)"}},
       {"x_max", {"m", "largest x where the bin's volume fraction exceeds output.edge_alpha (nan: nowhere)"}},
+      {"lifted_mass", {"kg", "mass of the bin in cells above output.lifting.layer_top"}},
   };
   if (const auto p = plain.find(name); p != plain.end()) return p->second;
   if (const auto t = totals.find(name); t != totals.end())
@@ -86,7 +90,7 @@ Described describe_history_column(const std::string& name, int dim) {
   const auto [b, key] = split_bin(name);
   const auto it = bin.find(key);
   if (b.empty() || it == bin.end()) throw std::invalid_argument("no description of history column '" + name + "'");
-  const bool total = key == "mass";
+  const bool total = key == "mass" || key == "lifted_mass";
   return {total ? per_inactive(it->second.units, dim) : it->second.units, b + ": " + it->second.description};
 }
 

@@ -3,12 +3,15 @@
 // and the deck's refusal where it cannot apply.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "grainshock/diagnostics/lifting_height.hpp"
+#include "grainshock/diagnostics/run_diagnostics.hpp"
 #include "tests/support/deck_errors.hpp"
+#include "tests/support/run_helpers.hpp"
 
 namespace gs = grainshock;
 
@@ -78,4 +81,46 @@ TEST(LiftingHeight, RefusedWithoutAChannelOfBins) {
       << gs::testing::deck_error(gas_only);
   const std::string no_top = std::string(gs::testing::kMinimalDeck1d) + "output: {lifting: {shock_fraction: 0.1}}\n";
   EXPECT_NE(gs::testing::deck_error(no_top).find("layer_top"), std::string::npos) << gs::testing::deck_error(no_top);
+}
+
+// tic_lifted from an initial state whose lifted masses are known exactly:
+// above the layer top (y > 0.02) coal at alpha 0.01 over x < 0.3 and rock at
+// alpha 0.005 over x >= 0.3; below it a dense layer of both (not lifted);
+// an unmarked bin above the top that must not count.
+TEST(LiftingHeight, IncombustibleContentOfTheLiftedDust) {
+  const std::string deck =
+      "problem: {t_end: 1.0}\n"
+      "mesh: {dim: 2, cells: [12, 8], block_cells: [6, 4], lower: [0.0, 0.0], upper: [0.6, 0.04]}\n"
+      "granular:\n  bins:\n"
+      "    - {name: coal, diameter: 3.0e-5, density: 1300.0, kind: coal}\n"
+      "    - {name: rock, diameter: 1.5e-5, density: 2680.0, kind: rock}\n"
+      "    - {name: other, diameter: 1.0e-5, density: 1000.0}\n"
+      "initial:\n  state: {T: 300.0, p: 1.0e5}\n  regions:\n"
+      "    - {shape: box, lower: [0.0, 0.0], upper: [0.6, 0.02], state: {T: 300.0, p: 1.0e5, bins: [{alpha: 0.2}, "
+      "{alpha: 0.2}, {alpha: 0.0}]}}\n"
+      "    - {shape: box, lower: [0.0, 0.02], upper: [0.3, 0.04], state: {T: 300.0, p: 1.0e5, bins: [{alpha: 0.01}, "
+      "{alpha: 0.0}, {alpha: 0.02}]}}\n"
+      "    - {shape: box, lower: [0.3, 0.02], upper: [0.6, 0.04], state: {T: 300.0, p: 1.0e5, bins: [{alpha: 0.0}, "
+      "{alpha: 0.005}, {alpha: 0.02}]}}\n"
+      "output: {lifting: {layer_top: 0.02}}\n";
+  auto sim = gs::testing::make_simulation(deck);
+  const auto row = gs::history_row(sim, 5e-5);
+  auto value = [&](const std::string& n) {
+    for (size_t c = 0; c < row.names.size(); ++c)
+      if (row.names[c] == n) return row.values[c];
+    ADD_FAILURE() << "no column " << n;
+    return 0.0;
+  };
+  const double area = 0.3 * 0.02;  // per unit depth
+  const double coal = 0.01 * 1300 * area, rock = 0.005 * 2680 * area;
+  EXPECT_NEAR(value("bin1.lifted_mass"), coal, 1e-12 * coal);
+  EXPECT_NEAR(value("bin2.lifted_mass"), rock, 1e-12 * rock);
+  EXPECT_NEAR(value("bin3.lifted_mass"), 0.02 * 1000 * 0.6 * 0.02, 1e-12);
+  EXPECT_NEAR(value("tic_lifted"), rock / (rock + coal), 1e-13);
+  // Without marks there is no tic_lifted column.
+  std::string unmarked = deck;
+  for (const char* k : {", kind: coal", ", kind: rock"}) unmarked.erase(unmarked.find(k), std::string(k).size());
+  auto plain = gs::testing::make_simulation(unmarked);
+  const auto r2 = gs::history_row(plain, 5e-5);
+  EXPECT_EQ(std::count(r2.names.begin(), r2.names.end(), "tic_lifted"), 0);
 }

@@ -36,6 +36,7 @@ struct OutputConfig {
 struct GranularConfig {
   BinSet bins;
   std::vector<std::string> names;
+  std::vector<std::string> kinds;  // per bin: unmarked, coal or rock
   double alpha_max_single = 0.65;
   double free_surface_alpha = 1e-6;
   granular::RdfModel rdf = granular::RdfModel::Lebowitz;

@@ -8,7 +8,11 @@
 // radius (the largest x, the radius on curvilinear meshes, where the total
 // solids fraction exceeds it: the front of the compacted region) and the
 // contact radius (the smallest x where the total exceeds output.edge_alpha:
-// where the driving gas first meets the particles, thesis Sec. 6.2.2).
+// where the driving gas first meets the particles, thesis Sec. 6.2.2). With
+// output.lifting, per bin its mass above the layer top (binN.lifted_mass),
+// and where bins are marked coal or rock the total incombustible content of
+// that lifted dust, tic_lifted = rock / (rock + coal) (thesis Sec. 5.4.3;
+// NaN while nothing marked is lifted).
 #include <Kokkos_Core.hpp>
 #include <string>
 #include <vector>
@@ -75,6 +79,36 @@ struct MixtureDiagnosticsKernel {
     for (int c = 0; c < edge(0); ++c) dst[c] += src[c];
     for (int c = edge(0); c < value_count; ++c)
       if (src[c] > dst[c]) dst[c] = src[c];
+  }
+};
+
+// Per bin, its mass in the cells whose centre lies above `layer_top` along y
+// (the dust lifted off a layer).
+struct LiftedMassKernel {
+  using value_type = double[];
+  using size_type = int;
+  FieldView U;
+  BlockGrid grid;
+  BlockGeometry geom;
+  VariableLayout vars;
+  double layer_top;
+  int value_count;  // = vars.nbins
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, value_type v) const {
+    int bc[3];
+    grid.block_coords(b, bc);
+    if (!(grid.center(1, bc[1], j) > layer_top)) return;
+    const double vol = geom.cell_volume(b, i);
+    for (int l = 0; l < vars.nbins; ++l) v[l] += U(b, vars.bin_density(l), k, j, i) * vol;
+  }
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const {
+    for (int c = 0; c < value_count; ++c) v[c] = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
+    for (int c = 0; c < value_count; ++c) dst[c] += src[c];
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+    for (int c = 0; c < value_count; ++c) dst[c] += src[c];
   }
 };
 
