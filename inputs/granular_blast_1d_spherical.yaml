@@ -10,13 +10,16 @@
 # Fit R ~ t^n and draw Fig. 6.3:
 #   tools/fit_power_law output/granular_blast_1d_spherical*/history.csv --column granular_shock_radius
 #
-# Status: runs at this default, 400 cells with CFL 0.3 (13 s on 2 cores;
-# measured exponent n = 0.366 for the granular shock, 0.368 for the contact,
-# over 1-9 ms; the thesis reports convergence to 0.4). The thesis' 800
-# cells (and 200, or CFL 0.5 at 800) fail within the first 50 us: the bed
-# at the contact is compacted against the packing limit (alpha 0.55-0.67)
-# and the gas there turns non-physical; the packed-bed stability work of the
-# dense-layer issue must land before the grid study of Fig. 6.3 can run.
+# Status: runs at 200, 400 (this default, CFL 0.3; 17 s on one core) and
+# 800 cells (94 s). Fitted over 1-9 ms, the granular shock's exponent is
+# n = 0.344 / 0.351 / 0.356 at 200 / 400 / 800 cells, and the contact's
+# 0.443 (noisy) / 0.357 / 0.357. That is converging near 0.36, not to the
+# thesis' 0.4 (the energy-conserving Sedov value 2/5): with e = 0.01 the
+# compacted grains dissipate the blast energy, which moves n towards the
+# momentum-conserving snowplow value 1/4. 1600 cells spends its first
+# millisecond at dt ~ 5e-9 s (the bed at the contact near packing) and
+# would need about 12 min on one core. (The 800-cell run failed within
+# 50 us until the dense-packing flux displaced gas and entered the step.)
 # Overrides for that study and the volume-fraction series 0.25-0.45:
 #   grainshock inputs/granular_blast_1d_spherical.yaml mesh.cells=[1600] mesh.block_cells=[100]
 #   grainshock inputs/granular_blast_1d_spherical.yaml initial.state.bins[0].alpha=0.45 output.shock_alpha=0.5

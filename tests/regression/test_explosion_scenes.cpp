@@ -33,9 +33,11 @@ double column(const gs::HistoryRow& h, const std::string& name) {
 }  // namespace
 
 // Sec. 6.2: the granular shock forms ahead of the contact, both move out, and
-// R ~ t^n. The thesis' n -> 0.4; this code measures 0.366 over 1-9 ms at the
-// deck's 400 cells (0.37 over 0.5-3 ms here): a regression guard of +-10 %
-// around the measured value, not a verification.
+// R ~ t^n. The thesis' n -> 0.4; this code measures 0.351 over 1-9 ms at the
+// deck's 400 cells (0.344 / 0.356 at 200 / 800; 0.349 over 0.5-3 ms here;
+// 0.366 / 0.37 before the dense-packing flux displaced gas and entered the
+// time step): a regression guard of +-10 % around the measured value, not a
+// verification.
 TEST(ExplosionScenes, SphericalGranularBlastFormsAGranularShock) {
   auto sim = load("granular_blast_1d_spherical.yaml", {});
   const double shock_alpha = sim.config().output.shock_alpha, edge = sim.config().output.edge_alpha;
@@ -56,7 +58,7 @@ TEST(ExplosionScenes, SphericalGranularBlastFormsAGranularShock) {
   }
   const double n = std::log(R.back() / R.front()) / std::log(t.back() / t.front());
   std::printf("granular blast exponent over 0.5-3 ms: %.4f\n", n);
-  EXPECT_NEAR(n, 0.37, 0.037);
+  EXPECT_NEAR(n, 0.35, 0.035);
 }
 
 // The spherical twin of the blast tube: the 1.1e8 pressure ratio expands
