@@ -40,7 +40,7 @@ LogicalLocation LogicalLocation::child(int cx, int cy, int cz) const {
 }
 
 std::uint64_t morton_key(const LogicalLocation& loc, int dim, int finest) {
-  const int bits = 64 / dim;
+  const int bits = kHashBitsX + 1;  // every coordinate is below 2^20 (checked at construction)
   std::uint64_t key = 0;
   for (int b = 0; b < bits; ++b)
     for (int d = 0; d < dim; ++d) {
@@ -62,10 +62,7 @@ BlockTree::BlockTree(int dim, const std::array<int, 3>& root_blocks, const std::
       throw std::invalid_argument("BlockTree: root blocks x 2^max_level along dimension " + std::to_string(d) +
                                   " must be at least 1 and below 2^" + std::to_string(bits));
   }
-  // Morton keys need (64 / dim) bits per coordinate at the finest level.
-  for (int d = 0; d < dim; ++d)
-    if ((static_cast<std::int64_t>(root_[d]) << max_level) >= (std::int64_t{1} << (64 / dim)))
-      throw std::invalid_argument("BlockTree: too many blocks for the Morton key");
+  // Coordinates below 2^20 also fit the Morton key (21 bits per coordinate in 3D).
   for (int z = 0; z < root_[2]; ++z)
     for (int y = 0; y < root_[1]; ++y)
       for (int x = 0; x < root_[0]; ++x) {
