@@ -37,16 +37,31 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<hsiz
   describe(set.id, what, path);
 }
 
-void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const Described& what,
-                       const std::string& path) {
+namespace {
+
+// A 1D dataset of integers, stored as `file_type`, read from `mem_type`.
+template <class T>
+void write_integer_dataset(hid_t parent, const std::string& name, const std::vector<T>& data, hid_t file_type,
+                           hid_t mem_type, const Described& what, const std::string& path) {
   const hsize_t n = data.size();
   H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
   H5Handle dcpl{untimed(H5P_DATASET_CREATE), H5Pclose};
-  H5Handle set{H5Dcreate2(parent, name.c_str(), H5T_STD_I32LE, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
-               H5Dclose};
+  H5Handle set{H5Dcreate2(parent, name.c_str(), file_type, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT), H5Dclose};
   if (set.id < 0) throw_create_failure("dataset " + name, path);
-  check(H5Dwrite(set.id, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name, path);
+  check(H5Dwrite(set.id, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name, path);
   describe(set.id, what, path);
+}
+
+}  // namespace
+
+void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const Described& what,
+                       const std::string& path) {
+  write_integer_dataset(parent, name, data, H5T_STD_I32LE, H5T_NATIVE_INT, what, path);
+}
+
+void write_int64_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data,
+                         const Described& what, const std::string& path) {
+  write_integer_dataset(parent, name, data, H5T_STD_I64LE, H5T_NATIVE_INT64, what, path);
 }
 
 void write_string_dataset(hid_t parent, const char* name, const std::string& value, const Described& what,
@@ -77,18 +92,6 @@ hid_t make_group(hid_t file, const char* name) {
   return H5Gcreate2(file, name, H5P_DEFAULT, gcpl.id, H5P_DEFAULT);
 }
 
-
-void write_int64_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data,
-                         const Described& what, const std::string& path) {
-  const hsize_t n = data.size();
-  H5Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
-  H5Handle dcpl{untimed(H5P_DATASET_CREATE), H5Pclose};
-  H5Handle set{H5Dcreate2(parent, name.c_str(), H5T_STD_I64LE, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
-               H5Dclose};
-  if (set.id < 0) throw_create_failure("dataset " + name, path);
-  check(H5Dwrite(set.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name, path);
-  describe(set.id, what, path);
-}
 
 std::vector<char> file_image(const std::string& path, size_t payload_bytes, const std::function<void(hid_t)>& fill) {
   // HDF5 reports most write errors only at close and then leaves its state

@@ -21,6 +21,12 @@ inline const char* const kMinimalDeck1d =
     "initial:\n"
     "  state: {rho: 1.0, p: 1.0}\n";
 
+// The run configuration of a deck given as text (InputError where refused).
+inline RunConfig run_config(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  Deck deck = Deck::from_string(yaml, "deck.yaml", overrides);
+  return make_run_config(deck);
+}
+
 inline std::string deck_error(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   try {
     Deck deck = Deck::from_string(yaml, "deck.yaml", overrides);

@@ -18,11 +18,6 @@ const std::string kSpherical =
     "boundary: {x_lower: axis}\n"
     "initial:\n  state: {rho: 1.0, p: 1.0}\n";
 
-gs::RunConfig config(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  gs::Deck deck = gs::Deck::from_string(yaml, "deck.yaml", overrides);
-  return gs::make_run_config(deck);
-}
-
 }  // namespace
 
 TEST(DeckGeometry, CurvilinearMeshesNeedTheirDimensionRadiusAndAxis) {
@@ -62,7 +57,7 @@ TEST(DeckGeometry, ChargesAreRefusedWhenTheyCannotDepositTheirEnergy) {
 // volume is the charge's energy; a TNT mass counts 4.184 MJ/kg.
 TEST(DeckGeometry, ChargeEnergyDensityHoldsTheChargeEnergy) {
   const std::string charge = kSpherical + "  regions:\n    - {shape: sphere, center: [0.0], radius: 0.05, tnt_mass: 0.09}\n";
-  const auto cfg = config(charge);
+  const auto cfg = gs::testing::run_config(charge);
   ASSERT_EQ(cfg.initial.regions.size(), 1u);
   const auto& r = cfg.initial.regions[0];
   EXPECT_TRUE(r.deposit);
@@ -76,7 +71,7 @@ TEST(DeckGeometry, ChargeEnergyDensityHoldsTheChargeEnergy) {
 TEST(DeckGeometry, PocketRadiusFollowsFromItsEnergy) {
   const std::string pocket =
       kSpherical + "  regions:\n    - {shape: sphere, center: [0.0], tnt_mass: 0.09, state: {T: 4020.0, p: 1.38e9}}\n";
-  const auto cfg = config(pocket, {"gas.gamma=1.2", "mesh.upper=[0.5]", "mesh.cells=[1000]"});
+  const auto cfg = gs::testing::run_config(pocket, {"gas.gamma=1.2", "mesh.upper=[0.5]", "mesh.cells=[1000]"});
   const auto& r = cfg.initial.regions[0];
   EXPECT_FALSE(r.deposit);
   const double E = 0.09 * 4.184e6, V = 4.0 / 3.0 * 3.14159265358979323846 * std::pow(r.radius, 3);

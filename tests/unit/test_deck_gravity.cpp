@@ -19,21 +19,16 @@ const std::string kColumn =
     "granular:\n  bins: [{diameter: 1.0e-5, density: 1300.0}]\n  terms: {gravity: true}\n  gravity: [0.0, -9.81]\n"
     "initial:\n  state: {T: 300.0, p: 1.0e5}\n";
 
-gs::RunConfig config(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  gs::Deck deck = gs::Deck::from_string(yaml, "deck.yaml", overrides);
-  return gs::make_run_config(deck);
-}
-
 }  // namespace
 
 TEST(DeckGravity, HydrostaticGasIsTheDefaultUnderGravityReferencedAtTheFloor) {
-  const auto on = config(kColumn);
+  const auto on = gs::testing::run_config(kColumn);
   EXPECT_TRUE(on.initial.hydrostatic.on);
   EXPECT_EQ(on.initial.hydrostatic.reference[1], 1.0);  // mesh.lower
   EXPECT_EQ(on.initial.hydrostatic.g[1], -9.81);
-  EXPECT_FALSE(config(kColumn, {"granular.terms.gravity=false"}).initial.hydrostatic.on);
-  EXPECT_FALSE(config(kColumn, {"initial.hydrostatic=false"}).initial.hydrostatic.on);
-  EXPECT_EQ(config(kColumn, {"initial.hydrostatic_reference=[0.0, 1.5]"}).initial.hydrostatic.reference[1], 1.5);
+  EXPECT_FALSE(gs::testing::run_config(kColumn, {"granular.terms.gravity=false"}).initial.hydrostatic.on);
+  EXPECT_FALSE(gs::testing::run_config(kColumn, {"initial.hydrostatic=false"}).initial.hydrostatic.on);
+  EXPECT_EQ(gs::testing::run_config(kColumn, {"initial.hydrostatic_reference=[0.0, 1.5]"}).initial.hydrostatic.reference[1], 1.5);
 }
 
 TEST(DeckGravity, HydrostaticGasRefusedWhereItCannotHold) {
