@@ -180,7 +180,9 @@ TEST(Prolongation, FallsBackToTheCoarseValueWhereAFineCellIsInadmissible) {
       for (int i = 2; i < 10; ++i) {
         // Only cells under a coarse value <= 1 can be admissible at all.
         const int ic = 2 + B.pairs[n].child[0] * 4 + (i - 2) / 2, jc = 2 + B.pairs[n].child[1] * 4 + (j - 2) / 2;
-        if (c(0, 0, 0, jc, ic) <= 1.0) EXPECT_LE(f(n, 0, 0, j, i), 1.0);
+        if (c(0, 0, 0, jc, ic) <= 1.0) {
+          EXPECT_LE(f(n, 0, 0, j, i), 1.0);
+        }
       }
   restrict_back(B);
   EXPECT_LT(conservation_error(B), 1e-14);
