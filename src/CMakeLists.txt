@@ -10,6 +10,7 @@ add_library(grainshock_lib STATIC
   driver/banner.cpp
   driver/interrupt.cpp
   driver/memory_estimate.cpp
+  driver/refinement.cpp
   driver/run_loop.cpp
   driver/stall_detector.cpp
   driver/simulation.cpp
@@ -25,6 +26,7 @@ add_library(grainshock_lib STATIC
   mesh/block_tree.cpp
   mesh/geometry.cpp
   mesh/ghost_fill.cpp
+  mesh/mesh.cpp
   problems/initial_conditions.cpp
   state/fields.cpp
 )

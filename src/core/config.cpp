@@ -112,7 +112,7 @@ PaintedCells painted_cells(const Region& r, const BlockGrid& g) {
         for (int d = 0; d < 3; ++d) x[d] = d < g.dim ? g.lower[d] + (static_cast<double>(idx[d]) + 0.5) * g.dx[d] : 0;
         if (!r.contains(x, g.dim)) continue;
         ++p.count;
-        p.volume += radial_cell_volume(g, i) * transverse;
+        p.volume += radial_cell_volume(g.geometry, g.lower[0] + static_cast<double>(i) * g.dx[0], g.dx[0]) * transverse;
       }
   return p;
 }
@@ -270,6 +270,7 @@ void read_mesh(Deck& deck, RunConfig& cfg) {
   if (block_count > kMaxIndex)
     deck.fail("mesh.block_cells", "expected at most " + std::to_string(kMaxIndex) + " blocks, got " +
                                       std::to_string(block_count) + " (use larger blocks)");
+  g.nblocks = static_cast<int>(block_count);
   if (block_cells_with_ghosts > kMaxIndex)
     deck.fail("mesh.block_cells", "expected at most " + std::to_string(kMaxIndex) +
                                       " cells per block including ghosts, got " +
@@ -487,6 +488,7 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
         throw InputError(deck.where(n), path, "the charge covers no cell centre (it is smaller than one cell or "
                                               "outside the domain); enlarge it or refine the mesh");
       reg.deposit = true;
+      reg.energy = energy;
       reg.energy_density = energy / painted.volume;
     }
     cfg.initial.regions.push_back(reg);

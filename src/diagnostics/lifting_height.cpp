@@ -1,5 +1,7 @@
 #include "grainshock/diagnostics/lifting_height.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -8,16 +10,22 @@ namespace grainshock {
 
 namespace {
 
-// Global cell index along d of flat snapshot index o.
-int global_cell(const BlockGrid& g, size_t o, int d) {
+// Where flat snapshot index o lies: its block and its interior cell (i, j).
+struct SnapshotCell {
+  int block, i, j;
+};
+SnapshotCell snapshot_cell(const BlockGrid& g, size_t o) {
   const size_t per_block = static_cast<size_t>(g.cells[0]) * g.cells[1] * g.cells[2];
-  const int b = static_cast<int>(o / per_block);
   const size_t r = o % per_block;
-  const int idx[3] = {static_cast<int>(r % g.cells[0]), static_cast<int>((r / g.cells[0]) % g.cells[1]),
-                      static_cast<int>(r / (static_cast<size_t>(g.cells[0]) * g.cells[1]))};
-  int bc[3];
-  g.block_coords(b, bc);
-  return bc[d] * g.cells[d] + idx[d];
+  return {static_cast<int>(o / per_block), static_cast<int>(r % g.cells[0]), static_cast<int>((r / g.cells[0]) % g.cells[1])};
+}
+
+// The columns (cells along x on the finest level present) a cell spans: [first, first + count).
+void columns_of(const Snapshot& s, const SnapshotCell& c, double dx_finest, long& first, long& count) {
+  const BlockBox& box = s.boxes[c.block];
+  const double x0 = box.lower[0] + c.i * box.dx[0];
+  first = std::lround((x0 - s.grid.lower[0]) / dx_finest);
+  count = std::max(1L, std::lround(box.dx[0] / dx_finest));
 }
 
 const std::vector<double>& field(const Snapshot& s, const std::string& name) {
@@ -33,24 +41,31 @@ LiftingProfile lifting_profile(const Snapshot& s, const LiftingSettings& set) {
   const BlockGrid& g = s.grid;
   LiftingProfile out;
   out.time = s.time;
-  const int nx = g.total_cells(0);
-  for (int i = 0; i < nx; ++i) out.x.push_back(g.lower[0] + (i + 0.5) * g.dx[0]);
+  double dxf = g.dx[0];
+  for (const auto& box : s.boxes) dxf = std::min(dxf, box.dx[0]);
+  const long nx = std::lround((g.upper[0] - g.lower[0]) / dxf);
+  for (long i = 0; i < nx; ++i) out.x.push_back(g.lower[0] + (i + 0.5) * dxf);
   const double lowest = -std::numeric_limits<double>::infinity();
   out.height.assign(s.bins.n, std::vector<double>(nx, lowest));
   const auto& p = field(s, "gas.p");
   const double threshold = set.ambient_pressure * (1.0 + set.shock_fraction);
-  int shock_i = -1;
+  long shock_i = -1, first, count;
   for (size_t o = 0; o < p.size(); ++o)
-    if (p[o] > threshold) shock_i = std::max(shock_i, global_cell(g, o, 0));
+    if (p[o] > threshold) {
+      columns_of(s, snapshot_cell(g, o), dxf, first, count);
+      shock_i = std::max(shock_i, first + count - 1);
+    }
   out.shock_found = shock_i >= 0;
   if (out.shock_found) out.shock_x = out.x[shock_i];
   for (int l = 0; l < s.bins.n; ++l) {
     const auto& a = field(s, "bin" + std::to_string(l + 1) + ".alpha");
     for (size_t o = 0; o < a.size(); ++o) {
       if (!(a[o] > set.edge_alpha)) continue;
-      const int i = global_cell(g, o, 0), j = global_cell(g, o, 1);
-      const double y = g.lower[1] + (j + 0.5) * g.dx[1] - set.layer_top;
-      if (y > out.height[l][i]) out.height[l][i] = y;
+      const SnapshotCell c = snapshot_cell(g, o);
+      const double y = s.boxes[c.block].center(1, c.j, 0) - set.layer_top;
+      columns_of(s, c, dxf, first, count);
+      for (long i = first; i < first + count && i < nx; ++i)
+        if (y > out.height[l][i]) out.height[l][i] = y;
     }
   }
   return out;

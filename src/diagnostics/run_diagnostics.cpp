@@ -14,7 +14,7 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
   const int n = v.num_conserved() + 3 * v.nbins + 2;
   std::vector<double> r(n, 0.0);
   Kokkos::parallel_reduce("diagnostics::mixture_totals", interior_cells(g),
-                          MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, g, sim.geometry(), v, edge_alpha, shock_alpha, n}, r.data());
+                          MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, sim.geometry(), v, edge_alpha, shock_alpha, n}, r.data());
   const char* axes[3] = {"x", "y", "z"};
   HistoryRow row;
   double mass = r[v.gas_density()], energy = r[v.gas_energy()], momentum[3] = {0, 0, 0};
@@ -51,7 +51,7 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
   if (v.nbins > 0 && cfg.output.lifting) {
     std::vector<double> lifted(v.nbins, 0.0);
     Kokkos::parallel_reduce("diagnostics::lifted_mass", interior_cells(g),
-                            LiftedMassKernel{sim.fields().U, g, sim.geometry(), v, cfg.output.lifting_layer_top, v.nbins},
+                            LiftedMassKernel{sim.fields().U, sim.geometry(), v, cfg.output.lifting_layer_top, v.nbins},
                             lifted.data());
     double rock = 0, marked = 0;
     bool any_marked = false;

@@ -7,7 +7,9 @@
 
 #include "grainshock/core/error.hpp"
 #include "grainshock/diagnostics/conserved_totals.hpp"
+#include "grainshock/driver/refinement.hpp"
 #include "grainshock/mesh/cell_policy.hpp"
+#include "grainshock/mesh/flux_correction.hpp"
 #include "grainshock/numerics/cfl.hpp"
 #include "grainshock/numerics/flux_divergence.hpp"
 #include "grainshock/numerics/runge_kutta.hpp"
@@ -73,20 +75,21 @@ SourceModel make_source_model(const GranularConfig& g) {
 
 }  // namespace
 
-Simulation::Simulation(const RunConfig& config) : config_(config) {
+Simulation::Simulation(const RunConfig& config)
+    : config_(config), mesh_(config_.grid, config_.boundary, initial_tree(config_)) {
   layout_.dim = config_.grid.dim;
   layout_.nbins = config_.granular.bins.n;
   model_ = make_granular_model(config_.granular);
   sources_ = make_source_model(config_.granular);
-  fields_.allocate(config_.grid, layout_, config_.integrator == Integrator::Rk4);
-  geometry_ = make_block_geometry(config_.grid);
+  fields_.allocate(mesh_.grid(), layout_, config_.integrator == Integrator::Rk4);
   ghost_rules_ = make_ghost_rules(config_, layout_);
-  paint_initial_state(fields_.U, config_.grid, layout_, config_.eos, config_.granular.bins, config_.initial);
+  paint_initial_state(fields_.U, mesh_.grid(), mesh_.geometry(), layout_, config_.eos, config_.granular.bins,
+                      config_.initial);
 }
 
 void Simulation::fill_ghosts_and_primitives() {
-  const BlockGrid& g = config_.grid;
-  fill_ghosts(fields_.U, g, config_.boundary, ghost_rules_);
+  const BlockGrid& g = mesh_.grid();
+  fill_ghosts(fields_.U, mesh_, ghost_rules_);
   if (granular()) {
     Kokkos::parallel_for("granular::conserved_to_primitive", all_cells(g),
                          MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins});
@@ -108,8 +111,8 @@ double Simulation::max_signal_rate() {
   update_primitives();
   if (rate_current_) return signal_rate_;
   double rate = 0;
-  Kokkos::parallel_reduce("numerics::max_signal_rate", interior_cells(config_.grid),
-                          MaxSignalRate{fields_.W, fields_.C, layout_, config_.grid, config_.eos, model_.dense},
+  Kokkos::parallel_reduce("numerics::max_signal_rate", interior_cells(mesh_.grid()),
+                          MaxSignalRate{fields_.W, fields_.C, layout_, mesh_.geometry(), config_.eos, model_.dense},
                           Kokkos::Max<double>(rate));
   signal_rate_ = rate;
   rate_current_ = true;
@@ -131,7 +134,7 @@ void Simulation::require_admissible() {
 std::string Simulation::describe_nonphysical_cell() const {
   const auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.W);
   const auto C = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.C);
-  const BlockGrid& g = config_.grid;
+  const BlockGrid& g = mesh_.grid();
   const VariableLayout& v = layout_;
   std::ostringstream msg;
   msg << "non-physical state at step " << step_ << ", t = " << time_ << " s";
@@ -142,10 +145,9 @@ std::string Simulation::describe_nonphysical_cell() const {
           int bin;
           const Violation why = first_violation(W, C, v, b, k, j, i, bin);
           if (why == Violation::None) continue;
-          int bc[3];
-          g.block_coords(b, bc);
+          const BlockBox& box = mesh_.boxes()[b];
           msg << " in the cell at (";
-          for (int d = 0; d < g.dim; ++d) msg << (d ? ", " : "") << g.center(d, bc[d], d == 0 ? i : d == 1 ? j : k);
+          for (int d = 0; d < g.dim; ++d) msg << (d ? ", " : "") << box.center(d, d == 0 ? i : d == 1 ? j : k, g.ghosts(d));
           msg << ") m: " << (bin >= 0 ? "bin" + std::to_string(bin + 1) + " " : std::string()) << describe(why)
               << "; gas rho = " << W(b, v.prim_density(), k, j, i) << " kg/m^3, p = " << W(b, v.prim_pressure(), k, j, i)
               << " Pa";
@@ -162,12 +164,13 @@ std::string Simulation::describe_nonphysical_cell() const {
 template <int DIR>
 void Simulation::face_fluxes() {
   const auto& c = config_;
-  const auto faces = interior_faces(c.grid, DIR);
+  const auto faces = interior_faces(mesh_.grid(), DIR);
   static const char* gas_names[3] = {"gas::hllc_flux_x", "gas::hllc_flux_y", "gas::hllc_flux_z"};
   if (!granular()) {
     Kokkos::parallel_for(gas_names[DIR], faces,
                          gas::GasFaceFlux<DIR>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos, c.muscl,
                                                c.reconstruction});
+    take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
     return;
   }
   static const char* bin_names[3] = {"granular::ausm_flux_x", "granular::ausm_flux_y", "granular::ausm_flux_z"};
@@ -179,11 +182,13 @@ void Simulation::face_fluxes() {
   Kokkos::parallel_for(mix_names[DIR], faces,
                        gas::GasFaceFlux<DIR, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
                                                    c.muscl, c.reconstruction});
+  take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
+  take_fine_face_flux(fields_.A[DIR], mesh_, DIR, "mesh::coarse_fine_face_values");
 }
 
 void Simulation::compute_rhs() {
   update_primitives();
-  const BlockGrid& g = config_.grid;
+  const BlockGrid& g = mesh_.grid();
   const bool curved = is_curvilinear(g.geometry);
   face_fluxes<0>();
   if (g.dim > 1) face_fluxes<1>();
@@ -193,29 +198,29 @@ void Simulation::compute_rhs() {
   const auto& F = fields_.flux;
   if (curved)
     Kokkos::parallel_for("numerics::flux_divergence_curvilinear", interior,
-                         FluxDivergence<true>{F[0], F[1], F[2], fields_.dU, g, geometry_, nc});
+                         FluxDivergence<true>{F[0], F[1], F[2], fields_.dU, g, mesh_.geometry(), nc});
   else
     Kokkos::parallel_for("numerics::flux_divergence", interior,
-                         FluxDivergence<false>{F[0], F[1], F[2], fields_.dU, g, geometry_, nc});
+                         FluxDivergence<false>{F[0], F[1], F[2], fields_.dU, g, mesh_.geometry(), nc});
   if (curved && !granular())
-    Kokkos::parallel_for("gas::hoop_pressure", interior, gas::GasHoopPressure{fields_.W, fields_.dU, layout_, geometry_});
+    Kokkos::parallel_for("gas::hoop_pressure", interior, gas::GasHoopPressure{fields_.W, fields_.dU, layout_, mesh_.geometry()});
   if (granular()) {
     const auto& A = fields_.A;
     if (curved) {
       Kokkos::parallel_for("granular::nonconservative_terms_curvilinear", interior,
-                           NonConservativeTerms<true>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_, g,
-                                                      geometry_});
+                           NonConservativeTerms<true>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_,
+                                                      mesh_.geometry()});
       Kokkos::parallel_for("granular::hoop_pressure", interior,
-                           BinHoopPressure{fields_.C, fields_.dU, layout_, geometry_});
+                           BinHoopPressure{fields_.C, fields_.dU, layout_, mesh_.geometry()});
     } else {
       Kokkos::parallel_for("granular::nonconservative_terms", interior,
-                           NonConservativeTerms<false>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_, g,
-                                                       geometry_});
+                           NonConservativeTerms<false>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_,
+                                                       mesh_.geometry()});
     }
   }
   if (granular() && config_.granular.lift)
     Kokkos::parallel_for("granular::lift", interior,
-                         LiftForce{fields_.W, fields_.dU, layout_, g, config_.granular.lift_coefficient});
+                         LiftForce{fields_.W, fields_.dU, layout_, mesh_.geometry(), config_.granular.lift_coefficient});
   if (config_.granular.gravity_on) {
     GravityForce gravity{fields_.U, fields_.dU, layout_};
     for (int d = 0; d < 3; ++d) gravity.g[d] = config_.granular.gravity[d];
@@ -225,14 +230,14 @@ void Simulation::compute_rhs() {
 
 void Simulation::advance(double dt) {
   const int nc = layout_.num_conserved();
-  const auto interior = interior_cells(config_.grid);
+  const auto interior = interior_cells(mesh_.grid());
   auto combine = [&](FieldView out, FieldView x, double a, double b, double c) {
     Kokkos::parallel_for("numerics::rk_stage", interior, LinearCombination{out, x, fields_.dU, a, b, c * dt, nc});
     primitives_current_ = false;
     if (granular() && out == fields_.U) {
       double clipped = 0;
       Kokkos::parallel_reduce("granular::clip_negative_mass", interior,
-                              ClipNegativeBinMass{fields_.U, layout_, geometry_}, clipped);
+                              ClipNegativeBinMass{fields_.U, layout_, mesh_.geometry()}, clipped);
       clipped_mass_ += clipped;
     }
   };
@@ -267,7 +272,7 @@ void Simulation::advance(double dt) {
 // Half a step of sources before the transport step and half after, in
 // mirrored order (S_Theta S_qD | H | S_qD S_Theta): symmetric Strang splitting.
 void Simulation::apply_sources(double dt, bool before_transport) {
-  Kokkos::parallel_for("granular::sources", interior_cells(config_.grid),
+  Kokkos::parallel_for("granular::sources", interior_cells(mesh_.grid()),
                        GranularSources{fields_.U, layout_, config_.eos, sources_, dt, before_transport});
   primitives_current_ = false;
 }
@@ -281,7 +286,7 @@ double Simulation::advance_with_retry(double dt) {
     advance(dt);
     return dt;
   }
-  if (backup_.extent(0) != fields_.U.extent(0)) backup_ = make_field("U_backup", config_.grid, layout_.num_conserved());
+  if (backup_.extent(0) != fields_.U.extent(0)) backup_ = make_field("U_backup", mesh_.grid(), layout_.num_conserved());
   Kokkos::deep_copy(backup_, fields_.U);
   const double t0 = time_, clipped0 = clipped_mass_;
   const long step0 = step_;
@@ -302,7 +307,7 @@ double Simulation::advance_with_retry(double dt) {
 }
 
 std::vector<double> Simulation::totals() const {
-  return conserved_totals(fields_.U, config_.grid, geometry_, layout_.num_conserved());
+  return conserved_totals(fields_.U, mesh_.grid(), mesh_.geometry(), layout_.num_conserved());
 }
 
 std::vector<double> Simulation::conserved_copy() const {

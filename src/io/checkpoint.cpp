@@ -39,13 +39,11 @@ std::vector<std::string> split_entries(const std::string& s) {
   return out;
 }
 
-// The blocks of the current (one-level) mesh as tree leaves.
-void block_locations(const BlockGrid& g, std::vector<int>& level, std::vector<std::int64_t>& loc) {
-  for (int b = 0; b < g.num_blocks(); ++b) {
-    int bc[3];
-    g.block_coords(b, bc);
-    level.push_back(0);
-    for (int d = 0; d < 3; ++d) loc.push_back(bc[d]);
+// The blocks of the mesh as tree leaves, in slot order.
+void block_locations(const Mesh& mesh, std::vector<int>& level, std::vector<std::int64_t>& loc) {
+  for (const BlockBox& box : mesh.boxes()) {
+    level.push_back(box.level);
+    for (int d = 0; d < 3; ++d) loc.push_back(box.lx[d]);
   }
 }
 
@@ -58,7 +56,7 @@ void write_checkpoint(const std::string& path, Simulation& sim, const std::strin
   const std::vector<hsize_t> dims = {Uv.extent(0), Uv.extent(1), Uv.extent(2), Uv.extent(3), Uv.extent(4)};
   std::vector<int> level;
   std::vector<std::int64_t> loc;
-  block_locations(sim.grid(), level, loc);
+  block_locations(sim.mesh(), level, loc);
   const std::vector<char> image = file_image(path, U.size() * sizeof(double), [&](hid_t file) {
     write_string_attribute(file, "format", kFormat, path);
     write_string_attribute(file, "version", version(), path);
@@ -146,7 +144,7 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& c, const std::string&
                                            static_cast<std::int64_t>(U.extent(4))};
   std::vector<int> level;
   std::vector<std::int64_t> loc;
-  block_locations(sim.grid(), level, loc);
+  block_locations(sim.mesh(), level, loc);
   bool same_tree = level == c.level;
   for (size_t b = 0; same_tree && b < c.location.size(); ++b)
     for (int d = 0; d < 3; ++d) same_tree = same_tree && c.location[b][d] == loc[3 * b + d];

@@ -21,22 +21,24 @@ namespace {
 
 constexpr size_t kMaxAttributeBytes = 60000;
 
-void write_blocks(hid_t file, const BlockGrid& g, const std::string& path) {
+void write_blocks(hid_t file, const Snapshot& snap, const std::string& path) {
+  const BlockGrid& g = snap.grid;
   const int nb = g.num_blocks();
+  std::vector<int> level(nb);
   std::vector<double> lower(nb * 3), upper(nb * 3), size(nb * 3);
   std::vector<double> coords[3];
   for (int d = 0; d < 3; ++d) coords[d].resize(static_cast<size_t>(nb) * g.cells[d]);
   for (int b = 0; b < nb; ++b) {
-    int bc[3];
-    g.block_coords(b, bc);
+    const BlockBox& box = snap.boxes[b];
+    level[b] = box.level;
     for (int d = 0; d < 3; ++d) {
       const bool active = d < g.dim;
-      lower[b * 3 + d] = active ? g.lower[d] + bc[d] * g.cells[d] * g.dx[d] : g.lower[d];
-      upper[b * 3 + d] = active ? lower[b * 3 + d] + g.cells[d] * g.dx[d] : g.upper[d];
-      size[b * 3 + d] = active ? g.dx[d] : g.upper[d] - g.lower[d];
+      lower[b * 3 + d] = active ? box.lower[d] : g.lower[d];
+      upper[b * 3 + d] = active ? box.upper(d, g.cells[d]) : g.upper[d];
+      size[b * 3 + d] = active ? box.dx[d] : g.upper[d] - g.lower[d];
       for (int c = 0; c < g.cells[d]; ++c)
         coords[d][static_cast<size_t>(b) * g.cells[d] + c] =
-            active ? g.center(d, bc[d], c + g.ghosts(d)) : 0.5 * (g.lower[d] + g.upper[d]);
+            active ? box.center(d, c, 0) : 0.5 * (g.lower[d] + g.upper[d]);
     }
   }
   const hsize_t nbh = nb;
@@ -46,7 +48,7 @@ void write_blocks(hid_t file, const BlockGrid& g, const std::string& path) {
   write_dataset(blocks.id, "upper", {nbh, 3}, upper.data(), {"m", "upper corner of each block (x, y, z)"}, path);
   write_dataset(blocks.id, "cell_size", {nbh, 3}, size.data(),
                 {"m", "cell size of each block (x, y, z; the domain extent in inactive dimensions)"}, path);
-  write_int_dataset(blocks.id, "level", std::vector<int>(nb, 0), {"1", "refinement level of each block (0: coarsest)"},
+  write_int_dataset(blocks.id, "level", level, {"1", "refinement level of each block (0: coarsest)"},
                     path);
   H5Handle cgroup{make_group(file, "coordinates"), H5Gclose};
   if (cgroup.id < 0) throw RunError("HDF5: cannot create /coordinates in " + path);
@@ -102,7 +104,7 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
     if (meta.deck_yaml.size() < kMaxAttributeBytes) write_string_attribute(file, "deck", meta.deck_yaml, path);
     write_string_attribute(file, "version", meta.version, path);
     write_string_attribute(file, "geometry", geometry_name(snap.grid.geometry), path);
-    write_blocks(file, g, path);
+    write_blocks(file, snap, path);
     H5Handle fields{make_group(file, "fields"), H5Gclose};
     if (fields.id < 0) throw RunError("HDF5: cannot create /fields in " + path);
     const std::vector<hsize_t> dims = {static_cast<hsize_t>(g.num_blocks()), static_cast<hsize_t>(g.cells[2]),

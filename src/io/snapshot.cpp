@@ -30,6 +30,7 @@ Snapshot take_snapshot(Simulation& sim) {
   s.time = sim.time();
   s.step = sim.step();
   s.grid = g;
+  s.boxes = sim.mesh().boxes();
   s.names = snapshot_field_names(v);
   s.bins = sim.config().granular.bins;
   s.bin_names = sim.config().granular.names;

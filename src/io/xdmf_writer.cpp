@@ -61,9 +61,11 @@ void hyperslab_xml(std::ostringstream& x, const std::string& indent, const std::
 // (the default camera looks along z). 1D: a ribbon 1/40 of the domain long,
 // at least one cell, which the default camera shows however many cells the
 // run has (a one-cell-thick strip of 300+ cells is under a pixel high).
-double inactive_thickness(const BlockGrid& g) {
+double inactive_thickness(const Snapshot& s) {
+  const BlockGrid& g = s.grid;
   double cell = g.dx[0];
-  for (int d = 1; d < g.dim; ++d) cell = std::min(cell, g.dx[d]);
+  for (int d = 0; d < g.dim; ++d)
+    for (const auto& box : s.boxes) cell = std::min(cell, box.dx[d]);
   return g.dim == 1 ? std::max(cell, (g.upper[0] - g.lower[0]) / 40.0) : cell;
 }
 
@@ -71,13 +73,12 @@ double inactive_thickness(const BlockGrid& g) {
 // land on ParaView's X, Y, Z.
 std::string block_grid_xml(const std::string& h5, const Snapshot& s, int b) {
   const BlockGrid& g = s.grid;
-  int bc[3];
-  g.block_coords(b, bc);
-  const double thin = inactive_thickness(g);
+  const BlockBox& box = s.boxes[b];
+  const double thin = inactive_thickness(s);
   double origin[3], dx[3];
   for (int d = 0; d < 3; ++d) {
-    origin[d] = d < g.dim ? g.lower[d] + bc[d] * g.cells[d] * g.dx[d] : g.lower[d];
-    dx[d] = d < g.dim ? g.dx[d] : thin;
+    origin[d] = d < g.dim ? box.lower[d] : g.lower[d];
+    dx[d] = d < g.dim ? box.dx[d] : thin;
   }
   const long nb = g.num_blocks();
   const long nz = g.cells[2], ny = g.cells[1], nx = g.cells[0];

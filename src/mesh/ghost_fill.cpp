@@ -4,9 +4,14 @@
 
 namespace grainshock {
 
-void fill_ghosts(const FieldView& U, const BlockGrid& grid, const BoundarySet& bc, const GhostComponentRules& rules) {
-  Kokkos::parallel_for("mesh::fill_ghost_cells", all_cells(grid),
-                       FillGhostCells{U, grid, bc, rules, static_cast<int>(U.extent(1))});
+void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules) {
+  const BlockGrid& g = mesh.grid();
+  FillGhostCells fill{U, g, mesh.boundary(), rules, mesh.geometry(), mesh.neighbors(), static_cast<int>(U.extent(1)),
+                      false};
+  Kokkos::parallel_for("mesh::fill_ghost_cells", all_cells(g), fill);
+  if (!mesh.multilevel()) return;
+  fill.prolong_pass = true;
+  Kokkos::parallel_for("mesh::prolong_ghost_cells", all_cells(g), fill);
 }
 
 }  // namespace grainshock

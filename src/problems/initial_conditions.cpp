@@ -4,14 +4,20 @@
 
 namespace grainshock {
 
-void paint_initial_state(const FieldView& U, const BlockGrid& g, const VariableLayout& vars, const gas::IdealGas& eos,
-                         const BinSet& bins, const InitialCondition& ic) {
+void paint_initial_state(const FieldView& U, const BlockGrid& g, const BlockGeometry& geom, const VariableLayout& vars,
+                         const gas::IdealGas& eos, const BinSet& bins, const InitialCondition& ic) {
   Kokkos::View<Region*> regions("regions", ic.regions.size());
   auto host = Kokkos::create_mirror_view(regions);
-  for (size_t r = 0; r < ic.regions.size(); ++r) host(r) = ic.regions[r];
+  for (size_t r = 0; r < ic.regions.size(); ++r) {
+    host(r) = ic.regions[r];
+    if (!host(r).deposit) continue;
+    double volume = 0;
+    Kokkos::parallel_reduce("problems::charge_volume", interior_cells(g), PaintedVolume{geom, host(r), g.dim}, volume);
+    host(r).energy_density = volume > 0 ? host(r).energy / volume : 0.0;
+  }
   Kokkos::deep_copy(regions, host);
   Kokkos::parallel_for("problems::paint_initial_state", all_cells(g),
-                       PaintInitialState{U, g, vars, eos, bins, ic.background, regions, ic.hydrostatic});
+                       PaintInitialState{U, g, geom, vars, eos, bins, ic.background, regions, ic.hydrostatic});
 }
 
 }  // namespace grainshock

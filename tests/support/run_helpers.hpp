@@ -41,12 +41,12 @@ void paint_state(Simulation& sim, StateAt state_at) {
   auto U = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.fields().U);
   double u[kMaxConserved];
   for (int b = 0; b < g.num_blocks(); ++b) {
-    int bc[3];
-    g.block_coords(b, bc);
+    const BlockBox& box = sim.mesh().boxes()[b];
     for (int k = 0; k < g.extent(2); ++k)
       for (int j = 0; j < g.extent(1); ++j)
         for (int i = 0; i < g.extent(0); ++i) {
-          const MixturePrimitive w = state_at(g.center(0, bc[0], i), g.center(1, bc[1], j), g.center(2, bc[2], k));
+          const MixturePrimitive w =
+              state_at(box.center(0, i, g.ghosts(0)), box.center(1, j, g.ghosts(1)), box.center(2, k, g.ghosts(2)));
           mixture_to_conserved(w, v, sim.config().granular.bins, sim.config().eos, u);
           for (int c = 0; c < v.num_conserved(); ++c) U(b, c, k, j, i) = u[c];
         }
@@ -75,9 +75,7 @@ inline double snapshot_center(const Snapshot& s, size_t o, int d) {
   size_t r = o % per_block;
   const int idx[3] = {static_cast<int>(r % g.cells[0]), static_cast<int>((r / g.cells[0]) % g.cells[1]),
                       static_cast<int>(r / (static_cast<size_t>(g.cells[0]) * g.cells[1]))};
-  int bc[3];
-  g.block_coords(b, bc);
-  return g.center(d, bc[d], idx[d] + g.ghosts(d));
+  return s.boxes[b].center(d, idx[d], 0);
 }
 
 // L1 norm (mean absolute difference) of a field against f(x, y, z).

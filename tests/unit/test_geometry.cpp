@@ -18,6 +18,7 @@ gs::BlockGrid radial_grid(gs::GeometryKind kind, double lo, double hi, int cells
   g.geometry = kind;
   g.cells[0] = cells / blocks;
   g.blocks[0] = blocks;
+  g.nblocks = blocks;
   g.lower[0] = lo;
   g.upper[0] = hi;
   g.dx[0] = (hi - lo) / cells;
@@ -61,7 +62,7 @@ TEST(Geometry, AreasMatchAcrossBlocksAndHoopFactorIsPOverR) {
     const int p = gs::radial_power(kind);
     for (int b = 0; b < 4; ++b)
       for (int i = ng; i < ng + n; ++i) {
-        const double r = g.center(0, b, i);
+        const double r = g.lower[0] + (b * n + i - ng + 0.5) * g.dx[0];
         if (r < 0.1) continue;
         EXPECT_NEAR(hoop(b, i) * r, p, 1e-3 * p);
       }

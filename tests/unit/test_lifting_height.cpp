@@ -25,6 +25,8 @@ gs::Snapshot channel() {
   for (int d = 0; d < 2; ++d) s.grid.cells[d] = 4, s.grid.blocks[d] = 2;
   s.grid.lower[0] = 0, s.grid.upper[0] = 1, s.grid.lower[1] = 0, s.grid.upper[1] = 0.5;
   s.grid.dx[0] = 0.125, s.grid.dx[1] = 0.0625;
+  s.grid.nblocks = 4;
+  s.boxes = gs::root_boxes(s.grid);
   s.bins.n = 2;
   s.names = {"gas.p", "bin1.alpha", "bin2.alpha"};
   s.values.assign(3, std::vector<double>(64, 0.0));

@@ -50,12 +50,23 @@ struct GranularConfig {
   double viscosity = 1.8e-5, conductivity = 0.026;
 };
 
+// Block AMR: how many levels above the root grid, and where they go.
+struct RefinementConfig {
+  int max_level = 0;
+  struct Zone {
+    Region region;  // blocks that overlap it ...
+    int level = 0;  // ... are kept at this level at least
+  };
+  std::vector<Zone> zones;
+};
+
 struct RunConfig {
   std::string name;
   double t_end = 0;
   long max_steps = 0;
   double wall_time = 0;  // wall-clock seconds before a clean stop with a checkpoint (0: none)
-  BlockGrid grid;
+  BlockGrid grid;  // the root grid (level 0)
+  RefinementConfig refinement;
   BoundarySet boundary;
   MixturePrimitive inflow[6];  // per face 2*d + side, used where boundary is inflow
   gas::IdealGas eos;

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/state/fields.hpp"
 #include "grainshock/state/variables.hpp"
@@ -33,7 +33,6 @@ struct MixtureDiagnosticsKernel {
   using value_type = double[];
   using size_type = int;
   FieldView U, W;
-  BlockGrid grid;
   BlockGeometry geom;
   VariableLayout vars;
   double edge_alpha, shock_alpha;
@@ -46,9 +45,7 @@ struct MixtureDiagnosticsKernel {
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, value_type v) const {
     const double vol = geom.cell_volume(b, i);
     for (int c = 0; c < vars.num_conserved(); ++c) v[c] += U(b, c, k, j, i) * vol;
-    int bc[3];
-    grid.block_coords(b, bc);
-    const double x = grid.center(0, bc[0], i);
+    const double x = geom.center(b, 0, i);
     double alpha_total = 0;
     for (int l = 0; l < vars.nbins; ++l) alpha_total += W(b, vars.prim_alpha(l), k, j, i);
     if (vars.nbins > 0 && alpha_total > shock_alpha && x > v[front()]) v[front()] = x;
@@ -88,16 +85,13 @@ struct LiftedMassKernel {
   using value_type = double[];
   using size_type = int;
   FieldView U;
-  BlockGrid grid;
   BlockGeometry geom;
   VariableLayout vars;
   double layer_top;
   int value_count;  // = vars.nbins
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, value_type v) const {
-    int bc[3];
-    grid.block_coords(b, bc);
-    if (!(grid.center(1, bc[1], j) > layer_top)) return;
+    if (!(geom.center(b, 1, j) > layer_top)) return;
     const double vol = geom.cell_volume(b, i);
     for (int l = 0; l < vars.nbins; ++l) v[l] += U(b, vars.bin_density(l), k, j, i) * vol;
   }

@@ -7,6 +7,7 @@
 #include "grainshock/core/config.hpp"
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/mesh/ghost_fill.hpp"
+#include "grainshock/mesh/mesh.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/source_kernel.hpp"
 #include "grainshock/state/fields.hpp"
@@ -37,9 +38,11 @@ class Simulation {
   void set_time(double t, long step) { time_ = t; step_ = step; }
 
   const RunConfig& config() const { return config_; }
-  const BlockGrid& grid() const { return config_.grid; }
-  // Cell volumes and face areas of every block (mesh/geometry.hpp).
-  const BlockGeometry& geometry() const { return geometry_; }
+  // The blocks' shape; num_blocks() is the number of blocks on the mesh.
+  const BlockGrid& grid() const { return mesh_.grid(); }
+  const Mesh& mesh() const { return mesh_; }
+  // Corners, cell sizes, volumes and face areas of every block (mesh/geometry.hpp).
+  const BlockGeometry& geometry() const { return mesh_.geometry(); }
   const VariableLayout& layout() const { return layout_; }
   SolutionFields& fields() { return fields_; }
 
@@ -72,8 +75,8 @@ class Simulation {
   VariableLayout layout_;
   GranularModel model_;
   SourceModel sources_;
+  Mesh mesh_;
   SolutionFields fields_;
-  BlockGeometry geometry_;
   GhostComponentRules ghost_rules_;
   double time_ = 0;
   long step_ = 0;

@@ -12,6 +12,7 @@ struct Snapshot {
   double time = 0;
   long step = 0;
   BlockGrid grid;
+  std::vector<BlockBox> boxes;              // per block: level, corner, cell size
   std::vector<std::string> names;           // "gas.rho", ...
   std::vector<std::vector<double>> values;  // per field: (block, k, j, i) interior cells
   BinSet bins;                              // particle materials (bins.n == 0: gas only)

@@ -14,6 +14,7 @@
 // Each block gets its own arrays, built from its own corner and spacing, so
 // blocks of different sizes (refinement levels) carry theirs.
 #include <Kokkos_Core.hpp>
+#include <vector>
 
 #include "grainshock/mesh/block_grid.hpp"
 
@@ -62,12 +63,12 @@ KOKKOS_INLINE_FUNCTION double radial_centroid(GeometryKind g, double r0, double 
   }
 }
 
-// Radial volume of the cell with global index `i` along x (cells across
-// the axis, r < 0, mirror the cells they copy, so it stays positive).
-inline double radial_cell_volume(const BlockGrid& g, long long i) {
-  const double ra = g.lower[0] + static_cast<double>(i) * g.dx[0], rb = ra + g.dx[0];
+// Radial volume of the cell [ra, ra + dr] (cells across the axis, r < 0,
+// mirror the cells they copy, so it stays positive).
+inline double radial_cell_volume(GeometryKind g, double ra, double dr) {
+  const double rb = ra + dr;
   const double a = ra < 0 ? -ra : ra, b = rb < 0 ? -rb : rb;
-  return radial_shell_volume(g.geometry, a < b ? a : b, a < b ? b : a);
+  return radial_shell_volume(g, a < b ? a : b, a < b ? b : a);
 }
 
 // The deck's and the output's name of each geometry, indexed by GeometryKind.
@@ -87,20 +88,44 @@ inline int measured_dimensions(const BlockGrid& g) {
   }
 }
 
-// Per block, along i (ghosts included): the area of the lower r-face of
-// local cell i (i = 0..extent, the last one the upper face of the last
-// cell), 1 / the radial volume of cell i, and the geometric source factor
-// (A(i+1) - A(i)) / V(i): the hoop term a pressure p carried in an r-flux
-// needs, p dA/dV, so that a uniform pressure exerts no net radial force.
+// Where a block sits and how big its cells are (host side: output, setup,
+// diagnostics); the device side is in BlockGeometry.
+struct BlockBox {
+  int level = 0;
+  long long lx[3] = {0, 0, 0};   // logical coordinates on its level (mesh/block_tree.hpp)
+  double lower[3] = {0, 0, 0};   // lower corner [m] (the domain's in inactive dimensions)
+  double dx[3] = {1, 1, 1};      // cell size [m] (the domain extent in inactive dimensions)
+
+  // Centre along d of local (with-ghost) cell l.
+  double center(int d, int l, int ghosts) const { return lower[d] + (l - ghosts + 0.5) * dx[d]; }
+  double upper(int d, int cells) const { return lower[d] + cells * dx[d]; }
+};
+
+// Per block, on the device: its corner, cell size and logical place, and
+// along i (ghosts included): the area of the lower r-face of local cell i (i
+// = 0..extent, the last one the upper face of the last cell), 1 / the radial
+// volume of cell i, and the geometric source factor (A(i+1) - A(i)) / V(i):
+// the hoop term a pressure p carried in an r-flux needs, p dA/dV, so that a
+// uniform pressure exerts no net radial force.
 struct BlockGeometry {
   GeometryKind kind = GeometryKind::Cartesian;
-  Kokkos::View<double**> r_face_area;       // (block, i)
+  int ghosts[3] = {0, 0, 0};
+  Kokkos::View<double* [3]> lower;           // (block, d) lower corner
+  Kokkos::View<double* [3]> spacing;         // (block, d) cell size
+  Kokkos::View<double*> transverse_volume;   // (block) product of the spacings of the other active dimensions
+  Kokkos::View<int*> level;                  // (block)
+  Kokkos::View<long long* [3]> lx;           // (block, d) logical coordinates on its level
+  Kokkos::View<double**> r_face_area;        // (block, i)
   Kokkos::View<double**> inv_radial_volume;  // (block, i)
   Kokkos::View<double**> radial_volume;      // (block, i)
   Kokkos::View<double**> hoop_factor;        // (block, i)
-  double transverse_volume = 1;              // product of the spacings of the other active dimensions
 
-  KOKKOS_INLINE_FUNCTION double cell_volume(int b, int i) const { return radial_volume(b, i) * transverse_volume; }
+  KOKKOS_INLINE_FUNCTION double dx(int b, int d) const { return spacing(b, d); }
+  // Centre along d of local (with-ghost) cell l of block b.
+  KOKKOS_INLINE_FUNCTION double center(int b, int d, int l) const {
+    return lower(b, d) + (l - ghosts[d] + 0.5) * spacing(b, d);
+  }
+  KOKKOS_INLINE_FUNCTION double cell_volume(int b, int i) const { return radial_volume(b, i) * transverse_volume(b); }
   // Divergence along r of a face quantity q (face i = lower face of cell i).
   template <class FaceValue>
   KOKKOS_INLINE_FUNCTION double r_divergence(int b, int i, const FaceValue& q_lower, const FaceValue& q_upper) const {
@@ -108,7 +133,11 @@ struct BlockGeometry {
   }
 };
 
-// The geometry of every block of a uniform grid.
-BlockGeometry make_block_geometry(const BlockGrid& grid);
+// The boxes of the root blocks of a grid (level 0, lexicographic, x fastest).
+std::vector<BlockBox> root_boxes(const BlockGrid& grid);
+// The geometry of every block of `boxes` (one box per block slot).
+BlockGeometry make_block_geometry(const BlockGrid& grid, const std::vector<BlockBox>& boxes);
+// The same for the root grid's blocks.
+inline BlockGeometry make_block_geometry(const BlockGrid& grid) { return make_block_geometry(grid, root_boxes(grid)); }
 
 }  // namespace grainshock

@@ -1,12 +1,25 @@
 #pragma once
-// Fills ghost cells of every block from the neighbouring block's interior or
-// from the physical boundary condition. Each ghost cell is mapped to one
-// interior source cell (periodic wrap, zero-gradient clamp, mirror), so the
-// kernel reads only interior cells and needs no ordering between blocks.
+// Fills ghost cells of every block from the blocks around it or from the
+// physical boundary condition, across refinement levels. A ghost cell is
+// placed in the index space of its own level (periodic wrap, zero-gradient
+// clamp, mirror at a wall); the block that holds that place gives its value:
+//   same level  a copy of one cell;
+//   finer       the volume-weighted mean of the 2^dim cells it covers
+//               (restriction: what the coarse side sees of the fine side);
+//   coarser     the coarse cell plus a minmod-limited slope times the
+//               offset of the ghost's volume centroid (prolongation).
+// Two passes: same-level, finer and boundary ghosts first, then the
+// prolonged ones, whose slopes read coarse cells that the first pass filled
+// (2:1 balance keeps every such stencil within blocks of the coarse level
+// or one finer; mesh/mesh.hpp). Each pass reads only cells no pass writes
+// at the same time, so the fill needs no ordering between blocks.
 #include <Kokkos_Core.hpp>
 
 #include "grainshock/mesh/block_grid.hpp"
 #include "grainshock/mesh/boundary.hpp"
+#include "grainshock/mesh/geometry.hpp"
+#include "grainshock/mesh/mesh.hpp"
+#include "grainshock/mesh/prolongation.hpp"
 #include "grainshock/state/fields.hpp"
 
 namespace grainshock {
@@ -24,7 +37,10 @@ struct FillGhostCells {
   BlockGrid grid;
   BoundarySet bc;
   GhostComponentRules rules;
+  BlockGeometry geom;
+  BlockNeighbors nbr;
   int ncomp;
+  bool prolong_pass;  // false: same level, finer, boundaries; true: coarser
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     const int local[3] = {i, j, k};
@@ -33,52 +49,117 @@ struct FillGhostCells {
       if (local[d] < grid.ng || local[d] >= grid.ng + grid.cells[d]) is_ghost = true;
     if (!is_ghost) return;
 
-    int bc_self[3];
-    grid.block_coords(b, bc_self);
-    int src_block[3], src_local[3];
+    const int level = geom.level(b);
+    long long g[3];  // place on this block's level after the boundary map
+    int off[3] = {0, 0, 0};
     bool mirrored[3] = {false, false, false};
     int inflow_face = -1;
     for (int d = 0; d < 3; ++d) {
       if (d >= grid.dim) {
-        src_block[d] = bc_self[d];
-        src_local[d] = local[d];
+        g[d] = 0;
         continue;
       }
-      const int n = grid.total_cells(d);
-      int g = grid.global_index(d, bc_self[d], local[d]);
-      if (g < 0 || g >= n) {
-        const int side = g < 0 ? 0 : 1;
+      const long long n = static_cast<long long>(grid.total_cells(d)) << level;
+      long long gd = geom.lx(b, d) * grid.cells[d] + local[d] - grid.ng;
+      off[d] = local[d] < grid.ng ? -1 : local[d] >= grid.ng + grid.cells[d] ? 1 : 0;
+      if (gd < 0 || gd >= n) {
+        const int side = gd < 0 ? 0 : 1;
         switch (bc.kind[d][side]) {
-          case BoundaryKind::Periodic: g += side ? -n : n; break;
-          case BoundaryKind::Outflow: g = side ? n - 1 : 0; break;
+          case BoundaryKind::Periodic: gd += side ? -n : n; break;
+          case BoundaryKind::Outflow:
+            gd = side ? n - 1 : 0;
+            off[d] = 0;
+            break;
           case BoundaryKind::Reflecting:
-            g = side ? 2 * n - 1 - g : -1 - g;
+            gd = side ? 2 * n - 1 - gd : -1 - gd;
             mirrored[d] = true;
+            off[d] = 0;
             break;
           case BoundaryKind::Inflow:
             inflow_face = 2 * d + side;
-            g = side ? n - 1 : 0;
+            gd = side ? n - 1 : 0;
+            off[d] = 0;
             break;
         }
       }
-      src_block[d] = g / grid.cells[d];
-      src_local[d] = g % grid.cells[d] + grid.ng;
+      g[d] = gd;
     }
+    const int o = offset_index(off[0], off[1], off[2]);
+    const int kind = nbr.kind(b, o);
+    if (prolong_pass != (kind == kCoarser && inflow_face < 0)) return;
     if (inflow_face >= 0) {
       for (int c = 0; c < ncomp; ++c) U(b, c, k, j, i) = rules.inflow(c, inflow_face);
       return;
     }
-    const int sb = grid.block_index(src_block);
+    if (kind == kSameLevel) {
+      const int s = nbr.slot(b, o, 0);
+      int src[3];
+      for (int d = 0; d < 3; ++d) src[d] = d < grid.dim ? static_cast<int>(g[d] - geom.lx(s, d) * grid.cells[d]) + grid.ng : 0;
+      for (int c = 0; c < ncomp; ++c) store(b, c, k, j, i, U(s, c, src[2], src[1], src[0]), mirrored);
+    } else if (kind == kFiner) {
+      restrict_from(b, k, j, i, o, g, mirrored);
+    } else if (kind == kCoarser) {
+      prolong_from(b, k, j, i, o, g, mirrored);
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION void store(int b, int c, int k, int j, int i, double v, const bool mirrored[3]) const {
+    for (int d = 0; d < grid.dim; ++d)
+      if (mirrored[d]) v *= rules.mirror_sign(c, d);
+    U(b, c, k, j, i) = v;
+  }
+
+  KOKKOS_INLINE_FUNCTION void restrict_from(int b, int k, int j, int i, int o, const long long g[3],
+                                            const bool mirrored[3]) const {
+    int child = 0, base[3] = {0, 0, 0};
+    for (int d = 0; d < grid.dim; ++d) child |= static_cast<int>(((2 * g[d]) / grid.cells[d]) & 1) << d;
+    const int s = nbr.slot(b, o, child);
+    for (int d = 0; d < grid.dim; ++d) base[d] = static_cast<int>(2 * g[d] - geom.lx(s, d) * grid.cells[d]) + grid.ng;
+    const int ns[3] = {2, grid.dim > 1 ? 2 : 1, grid.dim > 2 ? 2 : 1};
     for (int c = 0; c < ncomp; ++c) {
-      double v = U(sb, c, src_local[2], src_local[1], src_local[0]);
-      for (int d = 0; d < grid.dim; ++d)
-        if (mirrored[d]) v *= rules.mirror_sign(c, d);
-      U(b, c, k, j, i) = v;
+      double sum = 0, weight = 0;
+      for (int sk = 0; sk < ns[2]; ++sk)
+        for (int sj = 0; sj < ns[1]; ++sj)
+          for (int si = 0; si < ns[0]; ++si) {
+            const double w = geom.radial_volume(s, base[0] + si);
+            sum += w * U(s, c, base[2] + sk, base[1] + sj, base[0] + si);
+            weight += w;
+          }
+      store(b, c, k, j, i, sum / weight, mirrored);
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION void prolong_from(int b, int k, int j, int i, int o, const long long g[3],
+                                           const bool mirrored[3]) const {
+    const int s = nbr.slot(b, o, 0);
+    int ic[3] = {0, 0, 0};
+    for (int d = 0; d < grid.dim; ++d) ic[d] = static_cast<int>((g[d] >> 1) - geom.lx(s, d) * grid.cells[d]) + grid.ng;
+    // Centroids along x in metres (exact for data linear in the centroid
+    // coordinate of any geometry); y, z in coarse cell units.
+    const double dxc = geom.spacing(s, 0);
+    const double xc0 = grid.lower[0] + static_cast<double>(g[0] >> 1) * dxc;
+    const double xm = radial_centroid(geom.kind, xc0 - dxc, xc0), xc = radial_centroid(geom.kind, xc0, xc0 + dxc),
+                 xp = radial_centroid(geom.kind, xc0 + dxc, xc0 + 2 * dxc);
+    const double xf0 = xc0 + (g[0] & 1) * 0.5 * dxc;
+    const double xf = radial_centroid(geom.kind, xf0, xf0 + 0.5 * dxc);
+    for (int c = 0; c < ncomp; ++c) {
+      const double u0 = U(s, c, ic[2], ic[1], ic[0]);
+      double u = u0;
+      for (int d = 0; d < grid.dim; ++d) {
+        const int e[3] = {d == 0, d == 1, d == 2};
+        const double um = U(s, c, ic[2] - e[2], ic[1] - e[1], ic[0] - e[0]);
+        const double up = U(s, c, ic[2] + e[2], ic[1] + e[1], ic[0] + e[0]);
+        if (d == 0)
+          u += minmod_slope((u0 - um) / (xc - xm), (up - u0) / (xp - xc)) * (xf - xc);
+        else
+          u += minmod_slope(u0 - um, up - u0) * ((g[d] & 1) ? 0.25 : -0.25);
+      }
+      store(b, c, k, j, i, u, mirrored);
     }
   }
 };
 
-void fill_ghosts(const FieldView& U, const BlockGrid& grid, const BoundarySet& bc,
-                 const GhostComponentRules& rules);
+// Fills every ghost cell of U on `mesh` (both passes).
+void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules);
 
 }  // namespace grainshock

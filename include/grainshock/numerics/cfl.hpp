@@ -9,7 +9,7 @@
 #include <cfloat>
 #include <cmath>
 
-#include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/numerics/admissibility.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
 #include "grainshock/physics/granular/ausm_flux.hpp"
@@ -23,7 +23,7 @@ constexpr double kNonPhysicalRate = DBL_MAX;
 struct MaxSignalRate {
   FieldView W, C;
   VariableLayout vars;
-  BlockGrid grid;
+  BlockGeometry geom;
   gas::IdealGas eos;
   granular::DensePacking dense;
 
@@ -35,7 +35,7 @@ struct MaxSignalRate {
     }
     const double c = eos.sound_speed(W(b, vars.prim_density(), k, j, i), W(b, vars.prim_pressure(), k, j, i));
     double r = 0;
-    for (int d = 0; d < vars.dim; ++d) r += (std::fabs(W(b, vars.prim_velocity(d), k, j, i)) + c) / grid.dx[d];
+    for (int d = 0; d < vars.dim; ++d) r += (std::fabs(W(b, vars.prim_velocity(d), k, j, i)) + c) / geom.dx(b, d);
     double alpha_solid = 0;
     for (int l = 0; l < vars.nbins; ++l) alpha_solid += W(b, vars.prim_alpha(l), k, j, i);
     for (int l = 0; l < vars.nbins; ++l) {
@@ -46,7 +46,7 @@ struct MaxSignalRate {
       for (int d = 0; d < vars.dim; ++d) {
         const double u = std::fabs(W(b, vars.prim_bin_velocity(l, d), k, j, i));
         const double lambda_F = granular::dense_packing_speed(c_s, u, alpha_solid, alpha_max, dense);
-        rb += (u + c_s + lambda_F) / grid.dx[d];
+        rb += (u + c_s + lambda_F) / geom.dx(b, d);
       }
       r = rb > r ? rb : r;
     }

@@ -20,9 +20,9 @@ struct FluxDivergence {
   int ncomp;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    const double inv_dx = 1.0 / grid.dx[0];
-    const double inv_dy = 1.0 / grid.dx[1];
-    const double inv_dz = 1.0 / grid.dx[2];
+    const double inv_dx = 1.0 / geom.dx(b, 0);
+    const double inv_dy = 1.0 / geom.dx(b, 1);
+    const double inv_dz = 1.0 / geom.dx(b, 2);
     double a_lo = 1.0, a_hi = 1.0, inv_v = inv_dx;
     if (CURVILINEAR) {
       a_lo = geom.r_face_area(b, i);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
 #include "grainshock/state/fields.hpp"
@@ -28,7 +29,8 @@ struct Region {
   double center[3] = {0, 0, 0}, radius = 0;
   double half_length = 1e300;        // cylinder: half its length along the axis
   bool deposit = false;              // a charge: adds energy_density, keeps the state
-  double energy_density = 0;
+  double energy = 0;                 // a charge's energy [J, or J per unit length/area of the inactive dimensions]
+  double energy_density = 0;         // energy / the volume of the cells it paints on the mesh
   MixturePrimitive state;
 
   KOKKOS_INLINE_FUNCTION bool contains(const double x[3], int dim) const {
@@ -48,6 +50,34 @@ struct Region {
         for (int d = 0; d < dim; ++d)
           if (d != axis) r2 += (x[d] - center[d]) * (x[d] - center[d]);
         const bool along = axis >= dim || (x[axis] - center[axis] < half_length && center[axis] - x[axis] < half_length);
+        return along && r2 < radius * radius;
+      }
+    }
+    return false;
+  }
+
+  // Whether any point of the box [lo, hi) lies inside (host side: where to refine).
+  bool overlaps(const double lo[3], const double hi[3], int dim) const {
+    auto gap2 = [&](int d) {  // squared distance from the centre to the box along d
+      const double g = center[d] < lo[d] ? lo[d] - center[d] : center[d] > hi[d] ? center[d] - hi[d] : 0.0;
+      return g * g;
+    };
+    switch (shape) {
+      case RegionShape::HalfSpace: return below ? lo[axis] < position : hi[axis] > position;
+      case RegionShape::Box:
+        for (int d = 0; d < dim; ++d)
+          if (!(lo[d] < upper[d] && hi[d] > lower[d])) return false;
+        return true;
+      case RegionShape::Sphere: {
+        double r2 = 0;
+        for (int d = 0; d < dim; ++d) r2 += gap2(d);
+        return r2 < radius * radius;
+      }
+      case RegionShape::Cylinder: {
+        double r2 = 0;
+        for (int d = 0; d < dim; ++d)
+          if (d != axis) r2 += gap2(d);
+        const bool along = axis >= dim || (lo[axis] < center[axis] + half_length && hi[axis] > center[axis] - half_length);
         return along && r2 < radius * radius;
       }
     }
@@ -79,6 +109,7 @@ struct InitialCondition {
 struct PaintInitialState {
   FieldView U;
   BlockGrid grid;
+  BlockGeometry geom;
   VariableLayout vars;
   gas::IdealGas eos;
   BinSet bins;
@@ -87,11 +118,9 @@ struct PaintInitialState {
   HydrostaticGas hydrostatic;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    int bc[3];
-    grid.block_coords(b, bc);
     const int local[3] = {i, j, k};
     double x[3];
-    for (int d = 0; d < 3; ++d) x[d] = grid.center(d, bc[d], local[d]);
+    for (int d = 0; d < 3; ++d) x[d] = geom.center(b, d, local[d]);
     int inside = -1;
     double added_energy = 0;
     for (int r = 0; r < static_cast<int>(regions.extent(0)); ++r) {
@@ -114,7 +143,24 @@ struct PaintInitialState {
   }
 };
 
-void paint_initial_state(const FieldView& U, const BlockGrid& grid, const VariableLayout& vars,
-                         const gas::IdealGas& eos, const BinSet& bins, const InitialCondition& ic);
+// Volume of the interior cells whose centre `r` contains.
+struct PaintedVolume {
+  BlockGeometry geom;
+  Region region;
+  int dim;
+  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, double& v) const {
+    const int local[3] = {i, j, k};
+    double x[3];
+    for (int d = 0; d < 3; ++d) x[d] = geom.center(b, d, local[d]);
+    if (region.contains(x, dim)) v += geom.cell_volume(b, i);
+  }
+};
+
+// Paints U, ghosts included. A charge's energy is spread over the cells it
+// paints on this mesh (whatever their levels), so it deposits exactly its
+// energy.
+void paint_initial_state(const FieldView& U, const BlockGrid& grid, const BlockGeometry& geom,
+                         const VariableLayout& vars, const gas::IdealGas& eos, const BinSet& bins,
+                         const InitialCondition& ic);
 
 }  // namespace grainshock

@@ -269,7 +269,6 @@ template <bool CURVILINEAR = false>
 struct NonConservativeTerms {
   FieldView W, C, A0, A1, A2, dU;
   VariableLayout vars;
-  BlockGrid grid;
   BlockGeometry geom;
 
   // Divergence along d of face quantity q.
@@ -277,7 +276,7 @@ struct NonConservativeTerms {
     const int di = d == 0, dj = d == 1, dk = d == 2;
     const double lo = A(b, q, k, j, i), hi = A(b, q, k + dk, j + dj, i + di);
     if (CURVILINEAR && d == 0) return geom.r_divergence(b, i, lo, hi);
-    return (hi - lo) / grid.dx[d];
+    return (hi - lo) / geom.dx(b, d);
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
@@ -290,7 +289,7 @@ struct NonConservativeTerms {
       const FieldView& A = d == 0 ? A0 : d == 1 ? A1 : A2;
       const int di = d == 0, dj = d == 1, dk = d == 2;
       grad_p[d] = (A(b, vars.face_gas_pressure(), k + dk, j + dj, i + di) - A(b, vars.face_gas_pressure(), k, j, i)) /
-                  grid.dx[d];
+                  geom.dx(b, d);
       div_alpha_u += divergence(A, vars.face_alpha_velocity(), d, b, k, j, i);
     }
     for (int d = 0; d < vars.dim; ++d) dU(b, vars.gas_momentum(d), k, j, i) -= alpha_g * grad_p[d];
@@ -328,13 +327,13 @@ KOKKOS_INLINE_FUNCTION void magnus_lift(double C_l, double alpha, double rho_g, 
 struct LiftForce {
   FieldView W, dU;
   VariableLayout vars;
-  BlockGrid grid;
+  BlockGeometry geom;
   double lift_coefficient;
 
   KOKKOS_INLINE_FUNCTION double dvel(int comp, int d, int b, int k, int j, int i) const {
     if (d >= vars.dim) return 0.0;
     const int di = d == 0, dj = d == 1, dk = d == 2;
-    return (W(b, comp, k + dk, j + dj, i + di) - W(b, comp, k - dk, j - dj, i - di)) / (2.0 * grid.dx[d]);
+    return (W(b, comp, k + dk, j + dj, i + di) - W(b, comp, k - dk, j - dj, i - di)) / (2.0 * geom.dx(b, d));
   }
 
   // d(u_a)/d(x_c) of the gas; components beyond dim are zero.
