@@ -279,6 +279,76 @@ void read_mesh(Deck& deck, RunConfig& cfg) {
   deck.set("mesh.block_cells", YAML::Node(resolved));
 }
 
+// The shape of a deck region (initial.regions[], mesh.refine[]): halfspace,
+// box, sphere or cylinder with its keys. A sphere may omit its radius where
+// `radius_optional` (a pocket charge sizes itself).
+Region region_shape(const Deck& deck, const YAML::Node& n, const std::string& path, int dim, bool radius_optional) {
+  auto need = [&](const char* key) {
+    if (!n[key])
+      throw InputError(deck.where(n), path + "." + key,
+                       "missing required key for shape '" + n["shape"].as<std::string>() + "'");
+    return n[key];
+  };
+  auto point = [&](const char* key, double out[3]) {
+    const auto v = need(key).as<std::vector<double>>();
+    if (static_cast<int>(v.size()) != dim)
+      throw InputError(deck.where(n[key]), path + "." + key, "expected " + std::to_string(dim) + " entries (mesh.dim)");
+    for (int d = 0; d < dim; ++d) out[d] = v[d];
+  };
+  Region reg;
+  const std::string shape = n["shape"].as<std::string>();
+  if (shape == "halfspace") {
+    reg.shape = RegionShape::HalfSpace;
+    reg.axis = axis_index(n["axis"].as<std::string>());
+    if (reg.axis >= dim) throw InputError(deck.where(n["axis"]), path + ".axis", "expected an axis of the mesh (mesh.dim)");
+    reg.below = n["side"].as<std::string>() == "below";
+    reg.position = need("position").as<double>();
+  } else if (shape == "box") {
+    reg.shape = RegionShape::Box;
+    point("lower", reg.lower);
+    point("upper", reg.upper);
+  } else if (shape == "cylinder") {
+    reg.shape = RegionShape::Cylinder;
+    reg.axis = axis_index(n["axis"].as<std::string>());
+    point("center", reg.center);
+    reg.radius = need("radius").as<double>();
+    if (n["length"]) reg.half_length = 0.5 * n["length"].as<double>();
+  } else {
+    reg.shape = RegionShape::Sphere;
+    point("center", reg.center);
+    reg.radius = radius_optional && !n["radius"] ? 0.0 : need("radius").as<double>();
+  }
+  return reg;
+}
+
+// Block AMR: mesh.max_level and the zones of mesh.refine. Blocks must split
+// in two along every active dimension, with halves at least as wide as the
+// ghost layers.
+void read_refinement(const Deck& deck, RunConfig& cfg) {
+  RefinementConfig& r = cfg.refinement;
+  r.max_level = static_cast<int>(deck.integer("mesh.max_level"));
+  const BlockGrid& g = cfg.grid;
+  if (r.max_level > 0)
+    for (int d = 0; d < g.dim; ++d)
+      if (g.cells[d] % 2 != 0 || g.cells[d] / 2 < g.ng)
+        deck.fail("mesh.block_cells", "expected an even number of cells per block, at least " +
+                                          std::to_string(2 * g.ng) + ", with mesh.max_level > 0 (got " +
+                                          std::to_string(g.cells[d]) + " along dimension " + std::to_string(d) + ")");
+  const YAML::Node zones = deck.node("mesh.refine");
+  for (size_t z = 0; zones && z < zones.size(); ++z) {
+    const YAML::Node n = zones[z];
+    const std::string path = "mesh.refine[" + std::to_string(z) + "]";
+    RefinementConfig::Zone zone;
+    zone.region = region_shape(deck, n, path, g.dim, false);
+    zone.level = n["level"].as<int>();
+    if (zone.level > r.max_level)
+      throw InputError(deck.where(n["level"]), path + ".level",
+                       "expected a level up to mesh.max_level = " + std::to_string(r.max_level) + ", got " +
+                           std::to_string(zone.level));
+    r.zones.push_back(zone);
+  }
+}
+
 // A curvilinear mesh: its dimension, r >= 0, the axis face at r = 0, no
 // periodic r, no gravity along r.
 void check_geometry(const Deck& deck, const RunConfig& cfg) {
@@ -429,20 +499,6 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
   for (size_t r = 0; regions && r < regions.size(); ++r) {
     const YAML::Node n = regions[r];
     const std::string path = "initial.regions[" + std::to_string(r) + "]";
-    auto need = [&](const char* key) {
-      if (!n[key])
-        throw InputError(deck.where(n), path + "." + key,
-                         "missing required key for shape '" + n["shape"].as<std::string>() + "'");
-      return n[key];
-    };
-    auto point = [&](const char* key, double out[3]) {
-      const auto v = need(key).as<std::vector<double>>();
-      if (static_cast<int>(v.size()) != cfg.grid.dim)
-        throw InputError(deck.where(n[key]), path + "." + key,
-                         "expected " + std::to_string(cfg.grid.dim) + " entries (mesh.dim)");
-      for (int d = 0; d < cfg.grid.dim; ++d) out[d] = v[d];
-    };
-    Region reg;
     const std::string shape = n["shape"].as<std::string>();
     const bool has_energy = static_cast<bool>(n["energy"]), has_tnt = static_cast<bool>(n["tnt_mass"]);
     if (has_energy && has_tnt)
@@ -450,28 +506,7 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
     const bool charge = has_energy || has_tnt;
     const double energy = has_energy ? n["energy"].as<double>() : has_tnt ? n["tnt_mass"].as<double>() * kTntJoulesPerKg : 0;
     const bool pocket = charge && n["state"] && shape == "sphere" && !n["radius"];
-    if (shape == "halfspace") {
-      reg.shape = RegionShape::HalfSpace;
-      reg.axis = axis_index(n["axis"].as<std::string>());
-      if (reg.axis >= cfg.grid.dim)
-        throw InputError(deck.where(n["axis"]), path + ".axis", "expected an axis of the mesh (mesh.dim)");
-      reg.below = n["side"].as<std::string>() == "below";
-      reg.position = need("position").as<double>();
-    } else if (shape == "box") {
-      reg.shape = RegionShape::Box;
-      point("lower", reg.lower);
-      point("upper", reg.upper);
-    } else if (shape == "cylinder") {
-      reg.shape = RegionShape::Cylinder;
-      reg.axis = axis_index(n["axis"].as<std::string>());
-      point("center", reg.center);
-      reg.radius = need("radius").as<double>();
-      if (n["length"]) reg.half_length = 0.5 * n["length"].as<double>();
-    } else {
-      reg.shape = RegionShape::Sphere;
-      point("center", reg.center);
-      reg.radius = pocket ? 0.0 : need("radius").as<double>();
-    }
+    Region reg = region_shape(deck, n, path, cfg.grid.dim, pocket);
     if (!n["state"] && !charge)
       throw InputError(deck.where(n), path + ".state",
                        "missing required key: a region needs a state, or an energy or tnt_mass (a charge)");
@@ -483,8 +518,10 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
         throw InputError(deck.where(n), path + ".state",
                          "a charge adds its energy to the state already there: give a state or an energy, not both "
                          "(a sphere with a state, an energy and no radius is a pocket of that gas holding the energy)");
+      // On a refined mesh the cells are known only once the mesh is built:
+      // the painting checks there (problems/initial_conditions.cpp).
       const PaintedCells painted = painted_cells(reg, cfg.grid);
-      if (painted.count == 0 || !(painted.volume > 0))
+      if (cfg.refinement.max_level == 0 && (painted.count == 0 || !(painted.volume > 0)))
         throw InputError(deck.where(n), path, "the charge covers no cell centre (it is smaller than one cell or "
                                               "outside the domain); enlarge it or refine the mesh");
       reg.deposit = true;
@@ -539,6 +576,7 @@ RunConfig make_run_config(Deck& deck) {
   cfg.eos.gamma = deck.real("gas.gamma");
   cfg.eos.R = gas::kUniversalGasConstant / deck.real("gas.molecular_weight");
   read_mesh(deck, cfg);
+  read_refinement(deck, cfg);
   read_granular(deck, cfg);
   read_boundaries(deck, cfg);
   check_geometry(deck, cfg);

@@ -110,6 +110,23 @@ std::vector<KeySpec> build_schema() {
          "interior cells per block per dimension; must divide mesh.cells (default: mesh.cells, one block)");
   s.list("mesh.lower", KeyType::RealList, 1, 3, -1e300, 1e300, "lower domain corner [m]").required = true;
   s.list("mesh.upper", KeyType::RealList, 1, 3, -1e300, 1e300, "upper domain corner [m]").required = true;
+  s.integer("mesh.max_level", "0", 0, 12,
+            "block AMR: refinement levels above the root grid (0: one uniform level); each level halves the cell "
+            "size, and blocks that touch differ by at most one level");
+  s.add("mesh.refine", KeyType::SectionList,
+        "refinement zones: blocks that overlap a zone are kept at its level at least (shapes as in "
+        "initial.regions)");
+  s.choice("mesh.refine[].shape", "", {"halfspace", "box", "sphere", "cylinder"}, "zone shape").required = true;
+  s.choice("mesh.refine[].axis", "x", {"x", "y", "z"}, "halfspace: normal axis; cylinder: its axis");
+  s.choice("mesh.refine[].side", "below", {"below", "above"}, "halfspace: the side of `position` the zone covers");
+  s.real("mesh.refine[].position", "", -1e300, 1e300, "halfspace: plane position [m]");
+  s.list("mesh.refine[].lower", KeyType::RealList, 1, 3, -1e300, 1e300, "box: lower corner [m]");
+  s.list("mesh.refine[].upper", KeyType::RealList, 1, 3, -1e300, 1e300, "box: upper corner [m]");
+  s.list("mesh.refine[].center", KeyType::RealList, 1, 3, -1e300, 1e300, "sphere, cylinder: centre [m]");
+  s.real("mesh.refine[].radius", "", 0, 1e300, "sphere, cylinder: radius [m]", true);
+  s.real("mesh.refine[].length", "", 0, 1e300, "cylinder: length along its axis [m] (default: unbounded)", true);
+  s.integer("mesh.refine[].level", "", 1, 12, "the level blocks in the zone are kept at (up to mesh.max_level)")
+      .required = true;
 
   s.section("boundary", "boundary condition per domain face");
   for (const char* face : {"x_lower", "x_upper", "y_lower", "y_upper", "z_lower", "z_upper"}) {

@@ -1,5 +1,8 @@
 #include "grainshock/problems/initial_conditions.hpp"
 
+#include <string>
+
+#include "grainshock/core/error.hpp"
 #include "grainshock/mesh/cell_policy.hpp"
 
 namespace grainshock {
@@ -13,7 +16,11 @@ void paint_initial_state(const FieldView& U, const BlockGrid& g, const BlockGeom
     if (!host(r).deposit) continue;
     double volume = 0;
     Kokkos::parallel_reduce("problems::charge_volume", interior_cells(g), PaintedVolume{geom, host(r), g.dim}, volume);
-    host(r).energy_density = volume > 0 ? host(r).energy / volume : 0.0;
+    if (!(volume > 0))
+      throw RunError("initial.regions: the charge of " + std::to_string(host(r).energy) +
+                     " J covers no cell centre of the mesh (it is smaller than one cell or outside the "
+                     "domain); enlarge it or refine the mesh around it (mesh.refine)");
+    host(r).energy_density = host(r).energy / volume;
   }
   Kokkos::deep_copy(regions, host);
   Kokkos::parallel_for("problems::paint_initial_state", all_cells(g),

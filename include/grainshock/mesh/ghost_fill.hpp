@@ -142,6 +142,23 @@ struct FillGhostCells {
                  xp = radial_centroid(geom.kind, xc0 + dxc, xc0 + 2 * dxc);
     const double xf0 = xc0 + (g[0] & 1) * 0.5 * dxc;
     const double xf = radial_centroid(geom.kind, xf0, xf0 + 0.5 * dxc);
+    // Spacing of the slopes and the ghost's offset from the coarse centroid
+    // along each direction (x in metres, y and z in coarse cells).
+    const double hm[3] = {xc - xm, 1.0, 1.0}, hp[3] = {xp - xc, 1.0, 1.0};
+    double offset[3] = {xf - xc, 0, 0}, theta[3] = {0, 0, 0};
+    for (int d = 1; d < grid.dim; ++d) offset[d] = (g[d] & 1) ? 0.25 : -0.25;
+    // One limiter factor per direction for all components (mesh/prolongation.hpp).
+    for (int d = 0; d < grid.dim; ++d) {
+      const int e[3] = {d == 0, d == 1, d == 2};
+      theta[d] = 1.0;
+      for (int c = 0; c < ncomp; ++c) {
+        const double u0 = U(s, c, ic[2], ic[1], ic[0]);
+        const double um = U(s, c, ic[2] - e[2], ic[1] - e[1], ic[0] - e[0]);
+        const double up = U(s, c, ic[2] + e[2], ic[1] + e[1], ic[0] + e[0]);
+        const double f = slope_limit_factor((u0 - um) / hm[d], (up - u0) / hp[d]);
+        theta[d] = f < theta[d] ? f : theta[d];
+      }
+    }
     for (int c = 0; c < ncomp; ++c) {
       const double u0 = U(s, c, ic[2], ic[1], ic[0]);
       double u = u0;
@@ -149,10 +166,7 @@ struct FillGhostCells {
         const int e[3] = {d == 0, d == 1, d == 2};
         const double um = U(s, c, ic[2] - e[2], ic[1] - e[1], ic[0] - e[0]);
         const double up = U(s, c, ic[2] + e[2], ic[1] + e[1], ic[0] + e[0]);
-        if (d == 0)
-          u += minmod_slope((u0 - um) / (xc - xm), (up - u0) / (xp - xc)) * (xf - xc);
-        else
-          u += minmod_slope(u0 - um, up - u0) * ((g[d] & 1) ? 0.25 : -0.25);
+        u += theta[d] * 0.5 * ((u0 - um) / hm[d] + (up - u0) / hp[d]) * offset[d];
       }
       store(b, c, k, j, i, u, mirrored);
     }

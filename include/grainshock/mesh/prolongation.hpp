@@ -82,6 +82,17 @@ KOKKOS_INLINE_FUNCTION double minmod_slope(double minus, double plus) {
   return minus > 0.0 ? (minus < plus ? minus : plus) : (minus > plus ? minus : plus);
 }
 
+// How much of the central slope (minus + plus)/2 of one component minmod
+// keeps, in [0, 1]. Prolongation limits every component of a cell by the
+// smallest factor among them, so any linear relation the coarse cells' data
+// obey (a volume-fraction sum, a uniform pressure in a mixture whose energy
+// is linear in the fractions) holds in the fine cells too; limiting each
+// component on its own breaks those relations at a jump.
+KOKKOS_INLINE_FUNCTION double slope_limit_factor(double minus, double plus) {
+  if (minus * plus <= 0.0) return minus == 0.0 && plus == 0.0 ? 1.0 : 0.0;
+  return minmod_slope(minus, plus) / (0.5 * (minus + plus));
+}
+
 struct RestrictToParent {
   LevelField fine, coarse;
   Kokkos::View<const ChildPair*> pairs;
@@ -111,6 +122,20 @@ struct ProlongateToChild {
   Kokkos::View<const ChildPair*> pairs;
   LevelTransfer t;
 
+  // The smallest limiter factor over all components along d at coarse cell ic.
+  KOKKOS_INLINE_FUNCTION double common_limit_factor(int b, const int ic[3], int d, double hm, double hp) const {
+    const int o[3] = {d == 0, d == 1, d == 2};
+    double theta = 1.0;
+    for (int c = 0; c < t.ncomp; ++c) {
+      const double u0 = coarse(b, c, ic[2], ic[1], ic[0]);
+      const double um = coarse(b, c, ic[2] - o[2], ic[1] - o[1], ic[0] - o[0]);
+      const double up = coarse(b, c, ic[2] + o[2], ic[1] + o[1], ic[0] + o[0]);
+      const double f = slope_limit_factor((u0 - um) / hm, (up - u0) / hp);
+      theta = f < theta ? f : theta;
+    }
+    return theta;
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(const int n, const int K, const int J, const int I) const {
     const ChildPair p = pairs(n);
     const int ic[3] = {t.coarse_index(0, p.child[0], I), t.coarse_index(1, p.child[1], J),
@@ -119,6 +144,9 @@ struct ProlongateToChild {
     // Centroid positions along x (curvilinear) in metres; other directions
     // in coarse cell units (uniform: offsets -1/4, +1/4).
     const double xc = t.centroid(p, ic[0], -1), xm = t.centroid(p, ic[0] - 1, -1), xp = t.centroid(p, ic[0] + 1, -1);
+    const double h_minus[3] = {xc - xm, 1.0, 1.0}, h_plus[3] = {xp - xc, 1.0, 1.0};
+    double theta[3] = {0, 0, 0};
+    for (int d = 0; d < t.dim; ++d) theta[d] = common_limit_factor(p.coarse, ic, d, h_minus[d], h_plus[d]);
     for (int c = 0; c < t.ncomp; ++c) {
       const double u0 = coarse(p.coarse, c, ic[2], ic[1], ic[0]);
       double slope[3] = {0, 0, 0};
@@ -126,7 +154,7 @@ struct ProlongateToChild {
         const int o[3] = {d == 0, d == 1, d == 2};
         const double um = coarse(p.coarse, c, ic[2] - o[2], ic[1] - o[1], ic[0] - o[0]);
         const double up = coarse(p.coarse, c, ic[2] + o[2], ic[1] + o[1], ic[0] + o[0]);
-        slope[d] = d == 0 ? minmod_slope((u0 - um) / (xc - xm), (up - u0) / (xp - xc)) : minmod_slope(u0 - um, up - u0);
+        slope[d] = theta[d] * 0.5 * ((u0 - um) / h_minus[d] + (up - u0) / h_plus[d]);
       }
       for (int sk = 0; sk < ns[2]; ++sk)
         for (int sj = 0; sj < ns[1]; ++sj)
