@@ -27,6 +27,7 @@ add_library(grainshock_lib STATIC
   mesh/geometry.cpp
   mesh/ghost_fill.cpp
   mesh/mesh.cpp
+  mesh/regrid_transfer.cpp
   problems/initial_conditions.cpp
   state/fields.cpp
 )

@@ -347,6 +347,42 @@ void read_refinement(const Deck& deck, RunConfig& cfg) {
                            std::to_string(zone.level));
     r.zones.push_back(zone);
   }
+  if (!deck.has("mesh.adapt")) return;
+  if (r.max_level == 0) deck.fail("mesh.adapt", "adaptive refinement needs mesh.max_level > 0");
+  r.every = deck.integer("mesh.adapt.every");
+  r.buffer = static_cast<int>(deck.integer("mesh.adapt.buffer"));
+  for (int d = 0; d < g.dim; ++d)
+    if (r.buffer > g.cells[d])
+      deck.fail("mesh.adapt.buffer", "expected at most the cells per block (" + std::to_string(g.cells[d]) + "), got " +
+                                         std::to_string(r.buffer));
+  const YAML::Node crit = deck.node("mesh.adapt.criteria");
+  if (!crit || crit.size() == 0) deck.fail("mesh.adapt.criteria", "expected at least one criterion");
+  for (size_t c = 0; c < crit.size(); ++c) {
+    const YAML::Node n = crit[c];
+    const std::string path = "mesh.adapt.criteria[" + std::to_string(c) + "]";
+    RefinementConfig::Criterion k;
+    k.field = n["field"].as<std::string>();
+    const int nbins = cfg.granular.bins.n;
+    bool known = k.field == "gas.rho" || k.field == "gas.p" ||
+                 (k.field == "solid.alpha_total" && nbins > 0);
+    for (int l = 0; l < nbins; ++l) known = known || k.field == "bin" + std::to_string(l + 1) + ".alpha";
+    if (!known)
+      throw InputError(deck.where(n["field"]), path + ".field",
+                       "expected gas.rho, gas.p" +
+                           std::string(nbins > 0 ? ", solid.alpha_total or bin1.alpha .. bin" + std::to_string(nbins) +
+                                                       ".alpha"
+                                                 : " (the deck has no particle bins)") +
+                           ", got '" + k.field + "'");
+    const std::string m = n["method"].as<std::string>();
+    k.method = m == "gradient" ? IndicatorMethod::Gradient : m == "value" ? IndicatorMethod::Value : IndicatorMethod::Loehner;
+    k.refine = n["refine"].as<double>();
+    k.derefine = n["derefine"] ? n["derefine"].as<double>() : 0.5 * k.refine;
+    if (!(k.derefine < k.refine))
+      throw InputError(deck.where(n), path + ".derefine",
+                       "expected a derefine threshold below the refine threshold (" + number(k.refine) + "), got " +
+                           number(k.derefine));
+    r.criteria.push_back(k);
+  }
 }
 
 // A curvilinear mesh: its dimension, r >= 0, the axis face at r = 0, no
@@ -576,8 +612,8 @@ RunConfig make_run_config(Deck& deck) {
   cfg.eos.gamma = deck.real("gas.gamma");
   cfg.eos.R = gas::kUniversalGasConstant / deck.real("gas.molecular_weight");
   read_mesh(deck, cfg);
-  read_refinement(deck, cfg);
   read_granular(deck, cfg);
+  read_refinement(deck, cfg);
   read_boundaries(deck, cfg);
   check_geometry(deck, cfg);
   read_initial(deck, cfg);

@@ -127,6 +127,24 @@ std::vector<KeySpec> build_schema() {
   s.real("mesh.refine[].length", "", 0, 1e300, "cylinder: length along its axis [m] (default: unbounded)", true);
   s.integer("mesh.refine[].level", "", 1, 12, "the level blocks in the zone are kept at (up to mesh.max_level)")
       .required = true;
+  s.section("mesh.adapt", "adaptive refinement: criteria evaluated every `every` steps").only_if_given = true;
+  s.integer("mesh.adapt.every", "4", 1, 1e9,
+            "steps between regrids (a feature moves at most every x CFL cells between two: keep buffer above that)");
+  s.integer("mesh.adapt.buffer", "2", 0, 64,
+            "cells around a flagged cell that are refined too (across block boundaries; at most mesh.block_cells)");
+  s.add("mesh.adapt.criteria", KeyType::SectionList,
+        "refinement criteria: a block refines where any criterion exceeds its refine threshold in or within "
+        "buffer cells of it, and coarsens where every criterion is below its derefine threshold (and no zone "
+        "holds it)");
+  s.string("mesh.adapt.criteria[].field", "",
+           "the field: gas.rho, gas.p, solid.alpha_total (all bins), or binN.alpha (N = 1, 2, ...)")
+      .required = true;
+  s.choice("mesh.adapt.criteria[].method", "loehner", {"loehner", "gradient", "value"},
+           "loehner: Loehner's normalised second difference (0..1; refine ~0.8, derefine ~0.2); gradient: the "
+           "largest change per cell |q+ - q-|/2 (field units); value: the field itself (field units)");
+  s.real("mesh.adapt.criteria[].refine", "", -1e300, 1e300, "refine where the indicator exceeds this").required = true;
+  s.real("mesh.adapt.criteria[].derefine", "", -1e300, 1e300,
+         "coarsen where the indicator stays below this (default: half the refine threshold)", true);
 
   s.section("boundary", "boundary condition per domain face");
   for (const char* face : {"x_lower", "x_upper", "y_lower", "y_upper", "z_lower", "z_upper"}) {

@@ -69,6 +69,15 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
       row.values.push_back(marked > 0 ? rock / marked : nan);
     }
   }
+  if (cfg.refinement.max_level > 0) {
+    row.names.insert(row.names.end(), {"mesh.blocks", "mesh.cells", "mesh.finest_level"});
+    row.values.insert(row.values.end(), {static_cast<double>(g.num_blocks()), static_cast<double>(g.interior_cells()),
+                                         static_cast<double>(sim.mesh().tree().finest_level())});
+  }
+  if (!cfg.refinement.criteria.empty()) {
+    row.names.push_back("mesh.fallback_cells");
+    row.values.push_back(static_cast<double>(sim.regrid_fallback_cells()));
+  }
   if (v.nbins > 0) {
     row.names.push_back("solid.clipped_mass");
     row.values.push_back(sim.clipped_mass());

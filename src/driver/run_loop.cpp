@@ -176,7 +176,8 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
   };
 
   const auto start = std::chrono::steady_clock::now();
-  ProgressReporter progress(cfg.t_end, cfg.grid.interior_cells(), oc.log_every, stdout);
+  ProgressReporter progress(cfg.t_end, oc.log_every, stdout);
+  double cell_updates = 0;
   if (!resume) {
     write_output();
     history.append(sim.step(), sim.time(), 0.0, initial.values);
@@ -192,10 +193,12 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     const double target = std::min(next_output, cfg.t_end);
     const double t0 = sim.time();
     const bool reaches_target = t0 + planned * (1 + kTargetSnap) >= target;
+    cell_updates += static_cast<double>(sim.grid().interior_cells());
     dt = sim.advance_with_retry(reaches_target ? target - t0 : planned);
     // A retried step is shorter and no longer ends on the target.
     if (reaches_target && dt == target - t0) sim.set_time(target, sim.step());
     sim.require_admissible();
+    sim.regrid_if_due();
     const std::string stalled = stall.observe(t0, sim.time(), dt, cfg.t_end);
     if (sim.step() % oc.history_every == 0 || !stalled.empty()) {
       history.append(sim.step(), sim.time(), dt, record());
@@ -211,7 +214,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
       next_output += oc.dt > 0 ? oc.dt : cfg.t_end;
     }
     if (checkpoint_due() && sim.time() < cfg.t_end) write_checkpoint_now();
-    if (show_progress) progress.update(sim.step(), sim.time(), dt);
+    if (show_progress) progress.update(sim.step(), sim.time(), dt, cell_updates);
     // Stop while one more step (twice the slowest so far) still fits.
     const auto now = std::chrono::steady_clock::now();
     slowest_step = std::max(slowest_step, std::chrono::duration<double>(now - step_start).count());
@@ -238,14 +241,14 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     if (oc.checkpoint_dt > 0 || oc.checkpoint_every > 0) write_checkpoint_now();
     if (last_history_step != sim.step()) history.append(sim.step(), sim.time(), dt, record());
   }
-  if (show_progress) progress.finish(sim.step(), sim.time(), dt);
+  if (show_progress) progress.finish(sim.step(), sim.time(), dt, cell_updates);
 
   summary.steps = sim.step() - first_step;
   summary.time = sim.time();
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.cell_updates_per_second =
-      summary.wall_seconds > 0 ? cfg.grid.interior_cells() * static_cast<double>(summary.steps) / summary.wall_seconds
-                               : 0;
+      summary.wall_seconds > 0 ? cell_updates / summary.wall_seconds : 0;
+  summary.cell_updates = cell_updates;
   return summary;
 }
 

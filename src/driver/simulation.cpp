@@ -10,6 +10,9 @@
 #include "grainshock/driver/refinement.hpp"
 #include "grainshock/mesh/cell_policy.hpp"
 #include "grainshock/mesh/flux_correction.hpp"
+#include "grainshock/mesh/refinement_indicator.hpp"
+#include "grainshock/mesh/regrid_transfer.hpp"
+#include "grainshock/physics/coupling/conserved_admissible.hpp"
 #include "grainshock/numerics/cfl.hpp"
 #include "grainshock/numerics/flux_divergence.hpp"
 #include "grainshock/numerics/runge_kutta.hpp"
@@ -83,8 +86,91 @@ Simulation::Simulation(const RunConfig& config)
   sources_ = make_source_model(config_.granular);
   fields_.allocate(mesh_.grid(), layout_, config_.integrator == Integrator::Rk4);
   ghost_rules_ = make_ghost_rules(config_, layout_);
+  paint_initial_state_on_mesh();
+  adapt_initial_mesh();
+}
+
+void Simulation::paint_initial_state_on_mesh() {
   paint_initial_state(fields_.U, mesh_.grid(), mesh_.geometry(), layout_, config_.eos, config_.granular.bins,
                       config_.initial);
+  primitives_current_ = false;
+}
+
+void Simulation::adapt_initial_mesh() {
+  if (config_.refinement.criteria.empty()) return;
+  for (int pass = 0; pass < config_.refinement.max_level; ++pass) {
+    std::vector<int> flags = adaptation_flags();
+    for (int& f : flags) f = f > 0 ? 1 : 0;  // the initial mesh only grows: the zones built the rest
+    if (!adapt_mesh(flags)) break;
+    paint_initial_state_on_mesh();
+  }
+  regrids_ = 0;
+  regrid_fallback_cells_ = 0;
+}
+
+std::vector<int> Simulation::adaptation_flags() {
+  update_primitives();
+  const auto& r = config_.refinement;
+  std::vector<BlockIndicators> per_criterion;
+  const int nb = mesh_.grid().num_blocks();
+  Kokkos::View<double* [27]> out("mesh::block_indicators", nb);
+  for (const auto& c : r.criteria) {
+    BlockIndicator k;
+    k.Q = fields_.W;
+    k.grid = mesh_.grid();
+    k.method = c.method;
+    k.buffer = r.buffer;
+    k.out = out;
+    k.ncomps = 0;
+    if (c.field == "gas.rho") k.comps[k.ncomps++] = layout_.prim_density();
+    else if (c.field == "gas.p") k.comps[k.ncomps++] = layout_.prim_pressure();
+    else if (c.field == "solid.alpha_total")
+      for (int l = 0; l < layout_.nbins; ++l) k.comps[k.ncomps++] = layout_.prim_alpha(l);
+    else
+      k.comps[k.ncomps++] = layout_.prim_alpha(std::stoi(c.field.substr(3)) - 1);  // binN.alpha
+    Kokkos::parallel_for("mesh::block_indicators", Kokkos::RangePolicy<>(0, nb), k);
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);
+    BlockIndicators v(nb);
+    for (int b = 0; b < nb; ++b)
+      for (int o = 0; o < 27; ++o) v[b][o] = h(b, o);
+    per_criterion.push_back(std::move(v));
+  }
+  return grainshock::adaptation_flags(mesh_, r, per_criterion);
+}
+
+bool Simulation::adapt_mesh(const std::vector<int>& flags) {
+  if (std::none_of(flags.begin(), flags.end(), [](int f) { return f != 0; })) return false;
+  update_primitives();  // the old ghosts, which prolongation reads
+  const Mesh before = mesh_;
+  const auto origins = mesh_.adapt(flags);
+  const RegridPlan plan = make_regrid_plan(before, mesh_, origins);
+  if (!plan.changed()) return false;
+  long fallback = 0;
+  const ConservedStateAdmissible admissible{layout_, config_.eos, config_.granular.bins,
+                                            config_.granular.alpha_max_single};
+  FieldView U = transfer_field(fields_.U, mesh_, plan, admissible, fallback);
+  fields_.allocate(mesh_.grid(), layout_, config_.integrator == Integrator::Rk4);
+  fields_.U = U;
+  backup_ = FieldView();
+  primitives_current_ = false;
+  rate_current_ = false;
+  ++regrids_;
+  regrid_fallback_cells_ += fallback;
+  return true;
+}
+
+bool Simulation::regrid_if_due() {
+  const auto& r = config_.refinement;
+  if (r.criteria.empty() || r.every <= 0 || step_ % r.every != 0) return false;
+  return adapt_mesh(adaptation_flags());
+}
+
+void Simulation::set_tree(const BlockTree& tree) {
+  mesh_ = Mesh(config_.grid, config_.boundary, tree);
+  fields_.allocate(mesh_.grid(), layout_, config_.integrator == Integrator::Rk4);
+  backup_ = FieldView();
+  primitives_current_ = false;
+  rate_current_ = false;
 }
 
 void Simulation::fill_ghosts_and_primitives() {
@@ -231,14 +317,17 @@ void Simulation::compute_rhs() {
 void Simulation::advance(double dt) {
   const int nc = layout_.num_conserved();
   const auto interior = interior_cells(mesh_.grid());
-  auto combine = [&](FieldView out, FieldView x, double a, double b, double c) {
+  // `kept`: the share of what a clip adds to this stage's U that survives
+  // into the step's result (the later stages' weights on U), so that
+  // clipped_mass is the mass the step added, not the sum over stages.
+  auto combine = [&](FieldView out, FieldView x, double a, double b, double c, double kept) {
     Kokkos::parallel_for("numerics::rk_stage", interior, LinearCombination{out, x, fields_.dU, a, b, c * dt, nc});
     primitives_current_ = false;
     if (granular() && out == fields_.U) {
       double clipped = 0;
       Kokkos::parallel_reduce("granular::clip_negative_mass", interior,
                               ClipNegativeBinMass{fields_.U, layout_, mesh_.geometry()}, clipped);
-      clipped_mass_ += clipped;
+      clipped_mass_ += kept * clipped;
     }
   };
   if (granular()) apply_sources(0.5 * dt, true);
@@ -246,23 +335,25 @@ void Simulation::advance(double dt) {
   if (config_.integrator == Integrator::SspRk3) {
     // Shu-Osher form of the optimal three-stage SSP scheme.
     const double coef[3][3] = {{1.0, 0.0, 1.0}, {0.75, 0.25, 0.25}, {1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0}};
-    for (const auto& s : coef) {
+    const double kept[3] = {0.25 * 2.0 / 3.0, 2.0 / 3.0, 1.0};
+    for (int stage = 0; stage < 3; ++stage) {
       compute_rhs();
-      combine(fields_.U, fields_.U0, s[0], s[1], s[2]);
+      combine(fields_.U, fields_.U0, coef[stage][0], coef[stage][1], coef[stage][2], kept[stage]);
     }
   } else {
     // Classical RK4: Uacc gathers the weighted stage derivatives.
+    // The intermediate states restart from U0, so only the last clip stays.
     compute_rhs();
-    combine(fields_.Uacc, fields_.U0, 1.0, 0.0, 1.0 / 6.0);
-    combine(fields_.U, fields_.U0, 1.0, 0.0, 0.5);
+    combine(fields_.Uacc, fields_.U0, 1.0, 0.0, 1.0 / 6.0, 0.0);
+    combine(fields_.U, fields_.U0, 1.0, 0.0, 0.5, 0.0);
     compute_rhs();
-    combine(fields_.Uacc, fields_.Uacc, 0.0, 1.0, 1.0 / 3.0);
-    combine(fields_.U, fields_.U0, 1.0, 0.0, 0.5);
+    combine(fields_.Uacc, fields_.Uacc, 0.0, 1.0, 1.0 / 3.0, 0.0);
+    combine(fields_.U, fields_.U0, 1.0, 0.0, 0.5, 0.0);
     compute_rhs();
-    combine(fields_.Uacc, fields_.Uacc, 0.0, 1.0, 1.0 / 3.0);
-    combine(fields_.U, fields_.U0, 1.0, 0.0, 1.0);
+    combine(fields_.Uacc, fields_.Uacc, 0.0, 1.0, 1.0 / 3.0, 0.0);
+    combine(fields_.U, fields_.U0, 1.0, 0.0, 1.0, 0.0);
     compute_rhs();
-    combine(fields_.U, fields_.Uacc, 1.0, 0.0, 1.0 / 6.0);
+    combine(fields_.U, fields_.Uacc, 1.0, 0.0, 1.0 / 6.0, 1.0);
   }
   if (granular()) apply_sources(0.5 * dt, false);
   time_ += dt;
@@ -316,7 +407,7 @@ std::vector<double> Simulation::conserved_copy() const {
 }
 
 void Simulation::restore(const std::vector<double>& U, double time, long step, double clipped_mass,
-                         long retried_steps) {
+                         long retried_steps, long regrid_fallback_cells) {
   auto host = Kokkos::create_mirror_view(fields_.U);
   if (U.size() != host.size())
     throw std::invalid_argument("state of " + std::to_string(U.size()) + " values for fields of " +
@@ -327,6 +418,7 @@ void Simulation::restore(const std::vector<double>& U, double time, long step, d
   step_ = step;
   clipped_mass_ = clipped_mass;
   retried_steps_ = retried_steps;
+  regrid_fallback_cells_ = regrid_fallback_cells;
   primitives_current_ = false;
   rate_current_ = false;
 }

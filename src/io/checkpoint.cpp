@@ -15,7 +15,7 @@ using namespace h5;
 
 namespace {
 
-constexpr const char* kFormat = "grainshock checkpoint 1";
+constexpr const char* kFormat = "grainshock checkpoint 2";  // 2: block levels of an adaptive tree, regrid counter
 // XDMF entries are joined with this line (it cannot occur in XML text).
 constexpr const char* kEntrySeparator = "\n\x1e\n";
 
@@ -66,6 +66,8 @@ void write_checkpoint(const std::string& path, Simulation& sim, const std::strin
     write_attribute(file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step, 1, path);
     write_attribute(file, "clipped_mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &clipped, 1, path);
     write_attribute(file, "retried_steps", H5T_STD_I64LE, H5T_NATIVE_INT64, &retried, 1, path);
+    const std::int64_t fallback = sim.regrid_fallback_cells();
+    write_attribute(file, "regrid_fallback_cells", H5T_STD_I64LE, H5T_NATIVE_INT64, &fallback, 1, path);
     const std::int64_t outputs = progress.outputs, last_history = progress.last_history_step,
                        history_bytes = progress.history_bytes;
     write_attribute(file, "outputs", H5T_STD_I64LE, H5T_NATIVE_INT64, &outputs, 1, path);
@@ -107,6 +109,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.step = read_int64_attribute(file.id, "step", fail);
   c.clipped_mass = read_double_attribute(file.id, "clipped_mass", fail);
   c.retried_steps = read_int64_attribute(file.id, "retried_steps", fail);
+  c.regrid_fallback_cells = read_int64_attribute(file.id, "regrid_fallback_cells", fail);
   c.progress.outputs = static_cast<int>(read_int64_attribute(file.id, "outputs", fail));
   c.progress.next_output = read_double_attribute(file.id, "next_output", fail);
   c.progress.last_output_time = read_double_attribute(file.id, "last_output_time", fail);
@@ -138,6 +141,23 @@ Checkpoint read_checkpoint(const std::string& path) {
 }
 
 void restore_checkpoint(Simulation& sim, const Checkpoint& c, const std::string& path) {
+  // An adaptive run continues on the tree it had; a static one must rebuild the same tree from its deck.
+  if (!sim.config().refinement.criteria.empty()) {
+    std::vector<LogicalLocation> leaves(c.level.size());
+    for (size_t b = 0; b < leaves.size(); ++b) {
+      leaves[b].level = c.level[b];
+      leaves[b].lx = c.location[b];
+    }
+    BlockTree tree = sim.mesh().tree();
+    try {
+      tree.set_leaves(leaves);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(path, "mesh", std::string("the checkpoint's block tree does not fit the deck's mesh (") +
+                                         e.what() + "): a restart cannot change mesh.cells, mesh.block_cells or "
+                                                    "lower mesh.max_level");
+    }
+    sim.set_tree(tree);
+  }
   const auto& U = sim.fields().U;
   const std::array<std::int64_t, 5> run = {static_cast<std::int64_t>(U.extent(0)), static_cast<std::int64_t>(U.extent(1)),
                                            static_cast<std::int64_t>(U.extent(2)), static_cast<std::int64_t>(U.extent(3)),
@@ -157,7 +177,7 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& c, const std::string&
                          std::to_string(run[1]) + " on " + std::to_string(run[4]) + "x" + std::to_string(run[3]) +
                          "x" + std::to_string(run[2]) +
                          ": a restart cannot change the mesh or the bins (drop those overrides)");
-  sim.restore(c.U, c.time, c.step, c.clipped_mass, c.retried_steps);
+  sim.restore(c.U, c.time, c.step, c.clipped_mass, c.retried_steps, c.regrid_fallback_cells);
 }
 
 }  // namespace grainshock

@@ -59,6 +59,12 @@ Described describe_history_column(const std::string& name, int dim) {
       {"time", {"s", "simulated time"}},
       {"dt", {"s", "the step just taken (0 in the first row)"}},
       {"retried_steps", {"1", "steps retried with a smaller dt so far"}},
+      {"mesh.blocks", {"1", "blocks on the mesh (with mesh.max_level > 0)"}},
+      {"mesh.cells", {"1", "interior cells on the mesh, all levels (with mesh.max_level > 0)"}},
+      {"mesh.finest_level", {"1", "finest refinement level present (with mesh.max_level > 0)"}},
+      {"mesh.fallback_cells",
+       {"1", "coarse cells whose prolonged children took the coarse state at a regrid because a prolonged state "
+             "was not admissible, so far (with mesh.adapt)"}},
       {"granular_shock_radius",
        {"m", "largest x (the radius on curvilinear meshes) where the total solids fraction exceeds output.shock_alpha: "
              "the granular shock front (nan: nowhere)"}},

@@ -297,6 +297,41 @@ std::vector<BlockTree::Origin> BlockTree::adapt(const std::vector<int>& flags) {
   return origin;
 }
 
+void BlockTree::set_leaves(const std::vector<LogicalLocation>& leaves) {
+  // Volumes in units of a cell of max_level: the leaves must add up to the
+  // domain, and none may lie inside another.
+  unsigned long long volume = 0, domain = 1;
+  for (int d = 0; d < dim_; ++d) domain *= static_cast<unsigned long long>(root_[d]) << max_level_;
+  for (const auto& l : leaves) {
+    if (l.level < 0 || l.level > max_level_)
+      throw std::invalid_argument("a block on level " + std::to_string(l.level) + ", beyond max_level " +
+                                  std::to_string(max_level_));
+    for (int d = 0; d < 3; ++d)
+      if (l.lx[d] < 0 || (d < dim_ ? l.lx[d] >= (static_cast<std::int64_t>(root_[d]) << l.level) : l.lx[d] != 0))
+        throw std::invalid_argument("a block outside the domain (level " + std::to_string(l.level) + ")");
+    unsigned long long v = 1;
+    for (int d = 0; d < dim_; ++d) v <<= (max_level_ - l.level);
+    volume += v;
+  }
+  const auto saved = leaves_;
+  leaves_ = leaves;
+  rebuild_index();
+  bool overlap = leaves_.size() != index_.size();
+  for (const auto& l : leaves_)
+    for (LogicalLocation p = l; !overlap && p.level > 0;) {
+      p = p.parent();
+      overlap = leaf_index(p) >= 0;
+    }
+  const char* why = overlap ? "blocks overlap" : volume != domain ? "the blocks do not cover the domain"
+                                            : !is_balanced() ? "blocks that touch differ by more than one level"
+                                                             : nullptr;
+  if (why) {
+    leaves_ = saved;
+    rebuild_index();
+    throw std::invalid_argument(why);
+  }
+}
+
 std::vector<int> partition_by_cost(const std::vector<double>& cost, int ranks) {
   if (ranks < 1) throw std::invalid_argument("partition_by_cost: ranks must be >= 1");
   const int n = static_cast<int>(cost.size());

@@ -17,13 +17,15 @@ inline Simulation make_simulation(const std::string& yaml, const std::vector<std
   return Simulation(make_run_config(deck));
 }
 
-// Steps to t_end (landing on it exactly); `each_step` sees the state after every step.
+// Steps to t_end (landing on it exactly), regridding as the deck says;
+// `each_step` sees the state after every step.
 template <class Callback>
 void run_to(Simulation& sim, double t_end, Callback each_step) {
   while (sim.time() < t_end * (1 - 1e-13)) {
     double dt = sim.stable_dt();
     if (sim.time() + dt > t_end) dt = t_end - sim.time();
     sim.advance_with_retry(dt);
+    sim.regrid_if_due();
     each_step(sim);
   }
 }
@@ -82,13 +84,17 @@ inline double snapshot_center(const Snapshot& s, size_t o, int d) {
 template <class Exact>
 double l1_error(const Snapshot& s, const std::string& field, Exact exact) {
   const int f = field_index(s, field);
-  double sum = 0;
+  double sum = 0, volume = 0;
   const size_t n = s.values[f].size();
+  const size_t per_block = static_cast<size_t>(s.grid.cells[0]) * s.grid.cells[1] * s.grid.cells[2];
   for (size_t o = 0; o < n; ++o) {
     const double x = snapshot_center(s, o, 0), y = snapshot_center(s, o, 1), z = snapshot_center(s, o, 2);
-    sum += std::fabs(s.values[f][o] - exact(x, y, z));
+    double v = 1;  // the cell's (planar) volume: blocks of different levels weigh by their size
+    for (int d = 0; d < s.grid.dim; ++d) v *= s.boxes[o / per_block].dx[d];
+    sum += v * std::fabs(s.values[f][o] - exact(x, y, z));
+    volume += v;
   }
-  return sum / static_cast<double>(n);
+  return sum / volume;
 }
 
 }  // namespace grainshock::testing

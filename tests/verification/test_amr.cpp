@@ -119,16 +119,17 @@ double sod_density_error(const std::string& deck) {
 }  // namespace
 
 // Sod against the exact solution, 100 root cells with level 1 over the
-// region every wave crosses by t = 0.2 (x > 0.25): the refined run is as
-// accurate as a uniform 200-cell run (within 20 %; the coarse-fine face sits
-// in the undisturbed left state) and clearly better than 100 cells.
+// region every wave crosses by t = 0.2 (x > 0.25): the coarse-fine face sits
+// in the undisturbed left state, so the refined run must be as accurate as a
+// uniform 200-cell run (measured: equal to 5 digits, 2.5455e-3; asserted
+// within 5 %) and clearly better than 100 cells.
 TEST(AmrAccuracy, SodWithARefinedZoneMatchesTheFineUniformRun) {
   const double coarse = sod_density_error(sod_deck(100, 10, ""));
   const double fine = sod_density_error(sod_deck(200, 10, ""));
   const double amr = sod_density_error(
       sod_deck(100, 10, ", max_level: 1, refine: [{shape: box, lower: [0.25], upper: [1.0], level: 1}]"));
   std::printf("Sod L1(rho): uniform 100 %.4e, uniform 200 %.4e, 100 + level 1 on x > 0.25 %.4e\n", coarse, fine, amr);
-  EXPECT_LT(amr, 1.2 * fine);
+  EXPECT_LT(amr, 1.05 * fine);
   EXPECT_LT(amr, 0.7 * coarse);
 }
 
@@ -240,4 +241,107 @@ TEST(AmrCharges, ChargeOnARefinedMeshDepositsItsEnergy) {
   const double deposited = sim.totals()[sim.layout().gas_energy()] - background;
   std::printf("charge on 3 levels: deposited %.15g J of %.15g\n", deposited, E);
   EXPECT_NEAR(deposited, E, 1e-11 * background);
+}
+
+namespace {
+
+// Steps to t_end as the run loop does (regrids included); returns the cell
+// updates taken (interior cells summed over steps).
+double run_counting_updates(gs::Simulation& sim, double t_end) {
+  double updates = 0;
+  while (sim.time() < t_end * (1 - 1e-13)) {
+    double dt = sim.stable_dt();
+    if (sim.time() + dt > t_end) dt = t_end - sim.time();
+    updates += static_cast<double>(sim.grid().interior_cells());
+    sim.advance_with_retry(dt);
+    sim.regrid_if_due();
+  }
+  return updates;
+}
+
+// Level of the block holding x (1D).
+int level_at(const gs::Simulation& sim, double x) {
+  for (const auto& box : sim.mesh().boxes())
+    if (x >= box.lower[0] && x < box.upper(0, sim.grid().cells[0])) return box.level;
+  return -1;
+}
+
+}  // namespace
+
+// Sod on 100 root cells with two adaptive levels following the density's
+// second difference (Loehner, refine 0.3, derefine 0.1) against the exact
+// solution. Measured: L1(rho) 1.363e-3 against 1.356e-3 for a uniform run at
+// the finest spacing (400 cells), for 0.45 of its cell updates. Asserted:
+// within 10 % of the uniform error, under half its cell updates, the finest
+// blocks on the shock and the contact at t = 0.2, the gas ahead of the
+// rarefaction on the root level.
+TEST(AmrAdaptive, SodFollowsTheWavesForFewerCellUpdates) {
+  const std::string adapt =
+      ", max_level: 2, adapt: {every: 2, buffer: 2, criteria: [{field: gas.rho, method: loehner, refine: 0.3, "
+      "derefine: 0.1}]}";
+  const PrimState L{1.0, 0.0, 1.0}, R{0.125, 0.0, 0.1};
+  auto error_of = [&](gs::Simulation& sim) {
+    const auto snap = gs::take_snapshot(sim);
+    return gs::testing::l1_error(snap, "gas.rho", [&](double x, double, double) {
+      return gs::testing::exact_riemann_sample(L, R, 1.4, (x - 0.5) / 0.2).rho;
+    });
+  };
+  auto uniform = gs::testing::make_simulation(sod_deck(400, 10, ""));
+  const double uniform_updates = run_counting_updates(uniform, 0.2);
+  auto amr = gs::testing::make_simulation(sod_deck(100, 10, adapt));
+  const double amr_updates = run_counting_updates(amr, 0.2);
+  const double e_uniform = error_of(uniform), e_amr = error_of(amr);
+  std::printf("adaptive Sod: L1(rho) %.4e (uniform 400: %.4e), cell updates %.0f (uniform %.0f, ratio %.2f), "
+              "%ld regrids, %d blocks at the end\n",
+              e_amr, e_uniform, amr_updates, uniform_updates, amr_updates / uniform_updates, amr.regrids(),
+              amr.grid().num_blocks());
+  EXPECT_LT(e_amr, 1.1 * e_uniform);
+  EXPECT_LT(amr_updates, 0.5 * uniform_updates);
+  EXPECT_GT(amr.regrids(), 10);
+  EXPECT_EQ(level_at(amr, 0.850), 2);  // the shock (x = 0.8504 at t = 0.2)
+  EXPECT_EQ(level_at(amr, 0.685), 2);  // the contact (x = 0.6855)
+  EXPECT_EQ(level_at(amr, 0.05), 0);  // ahead of the rarefaction's head (x = 0.263)
+  EXPECT_EQ(level_at(amr, 0.25), 0);
+}
+
+// A dense disc carrying particles across a periodic box at (2, 1) m/s, the
+// levels following its edge (the density's Loehner indicator and the bins'
+// alpha gradient): blocks refine ahead of the disc and coarsen behind it.
+// Every regrid copies, prolongs or restricts conservatively, so the totals
+// stay at round-off while the tree changes (the bin's mass less what the
+// positivity clip added at the disc's trailing edge).
+TEST(AmrAdaptive, RegridsOfAPeriodicRunConserveToRoundOff) {
+  const std::string deck =
+      "problem: {t_end: 0.15}\n"
+      "mesh: {dim: 2, cells: [32, 32], block_cells: [8, 8], lower: [0, 0], upper: [1, 1], max_level: 2,\n"
+      "       adapt: {every: 2, criteria: [{field: gas.rho, method: loehner, refine: 0.5, derefine: 0.15},\n"
+      "                                    {field: solid.alpha_total, method: gradient, refine: 2e-3}]}}\n"
+      "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n"
+      "granular:\n"
+      "  bins: [{diameter: 50.0e-6, density: 2500.0, cv: 800.0}]\n"
+      "initial:\n"
+      "  state: {rho: 1.0, p: 2.5, u: 2.0, v: 1.0}\n"
+      "  regions:\n"
+      "    - {shape: sphere, center: [0.3, 0.4], radius: 0.12,\n"
+      "       state: {rho: 4.0, p: 2.5, u: 2.0, v: 1.0, bins: [{alpha: 0.05, u: 2.0, v: 1.0}]}}\n";
+  auto sim = gs::testing::make_simulation(deck);
+  const int blocks0 = sim.grid().num_blocks();
+  ASSERT_EQ(sim.mesh().tree().finest_level(), 2);
+  const auto& v = sim.layout();
+  const auto before = sim.totals();
+  run_counting_updates(sim, 0.15);
+  const auto after = sim.totals();
+  const double m = before[v.gas_density()] + before[v.bin_density(0)];
+  auto mixture_momentum = [&](const std::vector<double>& t, int d) { return t[v.gas_momentum(d)] + t[v.bin_momentum(0, d)]; };
+  const double drift[4] = {
+      relative_drift(before[v.gas_density()], after[v.gas_density()], before[v.gas_density()]),
+      relative_drift(before[v.bin_density(0)] + sim.clipped_mass(), after[v.bin_density(0)], before[v.bin_density(0)]),
+      relative_drift(mixture_momentum(before, 0), mixture_momentum(after, 0), 2.0 * m),
+      relative_drift(mixture_momentum(before, 1), mixture_momentum(after, 1), 2.0 * m)};
+  std::printf("adaptive periodic run: %ld regrids, blocks %d -> %d, %ld fallback cells; drift gas mass %.2e bin mass "
+              "(less the clipped mass) %.2e mom_x %.2e mom_y %.2e\n",
+              sim.regrids(), blocks0, sim.grid().num_blocks(), sim.regrid_fallback_cells(), drift[0], drift[1],
+              drift[2], drift[3]);
+  EXPECT_GT(sim.regrids(), 5);
+  for (double d : drift) EXPECT_LT(d, 1e-13);
 }

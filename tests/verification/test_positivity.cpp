@@ -41,3 +41,35 @@ TEST(Positivity, BlastTubeStaysPositiveEveryStep) {
     EXPECT_GT(front, 0.1);
   }
 }
+
+// Where a Runge-Kutta stage leaves a bin's mass negative the clip adds it
+// back; history's solid.clipped_mass must be the mass the step added, which
+// is the stage's clip times the weight later stages keep of that stage's
+// state (SSP-RK3: 1/6, 2/3, 1; RK4: only the last stage). A dense disc in a
+// periodic box clips at its trailing edge: bin mass minus the clipped mass
+// stays at its initial value to round-off. (Summing the stages' clips
+// instead overstated it by ~15 % here: 6e-8 of the bin mass.)
+TEST(Positivity, ClippedMassIsWhatTheStepAdded) {
+  const std::string deck =
+      "problem: {t_end: 0.1}\n"
+      "mesh: {dim: 2, cells: [64, 64], block_cells: [16, 16], lower: [0, 0], upper: [1, 1]}\n"
+      "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n"
+      "granular:\n"
+      "  bins: [{diameter: 50.0e-6, density: 2500.0, cv: 800.0}]\n"
+      "initial:\n"
+      "  state: {rho: 1.0, p: 2.5, u: 2.0, v: 1.0}\n"
+      "  regions:\n"
+      "    - {shape: sphere, center: [0.3, 0.4], radius: 0.12,\n"
+      "       state: {rho: 4.0, p: 2.5, u: 2.0, v: 1.0, bins: [{alpha: 0.05, u: 2.0, v: 1.0}]}}\n";
+  auto sim = gs::testing::make_simulation(deck);
+  const int bin = sim.layout().bin_density(0);
+  const double m0 = sim.totals()[bin];
+  double worst = 0;
+  gs::testing::run_to(sim, 0.1, [&](gs::Simulation& s) {
+    worst = std::max(worst, std::fabs(s.totals()[bin] - m0 - s.clipped_mass()) / m0);
+  });
+  std::printf("clipped %.3e of %.3e kg/m; |bin mass - initial - clipped| / initial <= %.2e\n", sim.clipped_mass(), m0,
+              worst);
+  EXPECT_GT(sim.clipped_mass(), 1e-9 * m0);  // the clip acted
+  EXPECT_LT(worst, 1e-13);
+}

@@ -8,6 +8,7 @@
 #include "grainshock/core/deck.hpp"
 #include "grainshock/mesh/block_grid.hpp"
 #include "grainshock/mesh/boundary.hpp"
+#include "grainshock/mesh/refinement_indicator.hpp"
 #include "grainshock/numerics/reconstruction.hpp"
 #include "grainshock/numerics/runge_kutta.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
@@ -58,6 +59,15 @@ struct RefinementConfig {
     int level = 0;  // ... are kept at this level at least
   };
   std::vector<Zone> zones;
+  // Adaptive criteria (mesh.adapt); none: the mesh keeps its initial tree.
+  struct Criterion {
+    std::string field;  // gas.rho, gas.p, solid.alpha_total, binN.alpha
+    IndicatorMethod method = IndicatorMethod::Loehner;
+    double refine = 0.8, derefine = 0.4;
+  };
+  std::vector<Criterion> criteria;
+  long every = 0;  // steps between regrids (0: never)
+  int buffer = 2;
 };
 
 struct RunConfig {

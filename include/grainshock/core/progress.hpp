@@ -8,15 +8,17 @@ namespace grainshock {
 
 class ProgressReporter {
  public:
-  ProgressReporter(double t_end, long long cells, long log_every, std::FILE* out = stdout);
-  void update(long step, double t, double dt);
-  void finish(long step, double t, double last_dt);
-  double cell_updates_per_second(long steps_done) const;
+  ProgressReporter(double t_end, long log_every, std::FILE* out = stdout);
+  // `cell_updates`: interior cells advanced since the reporter started,
+  // summed over steps (an adaptive mesh changes its cells as it goes).
+  void update(long step, double t, double dt, double cell_updates);
+  void finish(long step, double t, double last_dt, double cell_updates);
+  double cell_updates_per_second() const;
 
  private:
   void print(long step, double t, double dt, bool final);
   double t_end_;
-  long long cells_;
+  double updates_ = 0;
   long log_every_;
   std::FILE* out_;
   bool tty_;

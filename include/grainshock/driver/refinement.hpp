@@ -1,6 +1,7 @@
 #pragma once
 // Where the mesh refines: the deck's refinement zones turned into block
 // tree flags.
+#include <array>
 #include <vector>
 
 #include "grainshock/core/config.hpp"
@@ -12,6 +13,18 @@ namespace grainshock {
 // Per block of `mesh`: +1 where a zone asks for a finer level than the
 // block's, 0 elsewhere.
 std::vector<int> zone_refinement_flags(const Mesh& mesh, const RefinementConfig& refinement);
+
+// Per block, per criterion: the indicator over the block (offset 13) and
+// over its cells within the buffer of each face, edge and corner
+// (mesh/refinement_indicator.hpp), on the host.
+using BlockIndicators = std::vector<std::array<double, 27>>;
+
+// Per block: +1 where a criterion exceeds its refine threshold in the block
+// or in the buffer of a neighbour facing it, or a zone asks for a finer
+// level; -1 where every criterion is below its derefine threshold there and
+// no zone holds the block at its level; 0 otherwise.
+std::vector<int> adaptation_flags(const Mesh& mesh, const RefinementConfig& refinement,
+                                  const std::vector<BlockIndicators>& per_criterion);
 
 // The root tree refined until every block meets the deck's zones.
 BlockTree initial_tree(const RunConfig& config);

@@ -16,6 +16,7 @@ struct RunSummary {
   int outputs = 0;
   double wall_seconds = 0;
   double cell_updates_per_second = 0;
+  double cell_updates = 0;  // interior cells advanced, summed over steps
   std::string output_dir;
   std::string checkpoint;          // the last checkpoint written ("" if none)
   bool stopped_at_wall_time = false;

@@ -55,12 +55,27 @@ class Simulation {
   // per unit area/length of the inactive dimensions].
   double clipped_mass() const { return clipped_mass_; }
 
+  // Adaptive refinement (mesh.adapt). The flags the criteria and zones give
+  // for the current state (driver/refinement.hpp).
+  std::vector<int> adaptation_flags();
+  // Changes the mesh by one adaptation and moves the state onto it
+  // (mesh/regrid_transfer.hpp); false where the tree did not change.
+  bool adapt_mesh(const std::vector<int>& flags);
+  // After a step: regrids where mesh.adapt.every says one is due.
+  bool regrid_if_due();
+  long regrids() const { return regrids_; }
+  // Coarse cells whose prolonged children fell back to the coarse state.
+  long regrid_fallback_cells() const { return regrid_fallback_cells_; }
+  // Rebuilds the mesh as `tree` (a restart) and sizes the fields for it.
+  void set_tree(const BlockTree& tree);
+
   // A host copy of U (block, component, k, j, i), ghosts included.
   std::vector<double> conserved_copy() const;
   // Continues from a saved state: U as conserved_copy() gave it, the time,
   // the step and the run's counters. Throws std::invalid_argument on a size
   // that does not match this run's fields.
-  void restore(const std::vector<double>& U, double time, long step, double clipped_mass, long retried_steps);
+  void restore(const std::vector<double>& U, double time, long step, double clipped_mass, long retried_steps,
+               long regrid_fallback_cells = 0);
 
  private:
   bool granular() const { return layout_.nbins > 0; }
@@ -70,6 +85,9 @@ class Simulation {
   void compute_rhs();
   void apply_sources(double dt, bool before_transport);
   std::string describe_nonphysical_cell() const;
+  void paint_initial_state_on_mesh();
+  // Refines the initial state where the criteria ask, repainting it on each new mesh.
+  void adapt_initial_mesh();
 
   RunConfig config_;
   VariableLayout layout_;
@@ -85,6 +103,7 @@ class Simulation {
   double signal_rate_ = 0;
   double clipped_mass_ = 0;
   long retried_steps_ = 0;
+  long regrids_ = 0, regrid_fallback_cells_ = 0;
   FieldView backup_;  // start-of-step state for retries (granular runs only)
 };
 

@@ -34,6 +34,7 @@ struct Checkpoint {
   long step = 0;
   double clipped_mass = 0;
   long retried_steps = 0;
+  long regrid_fallback_cells = 0;
   RunProgress progress;
   std::vector<int> level;
   std::vector<std::array<std::int64_t, 3>> location;

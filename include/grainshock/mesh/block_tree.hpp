@@ -71,6 +71,11 @@ class BlockTree {
   };
   std::vector<Origin> adapt(const std::vector<int>& flags);
 
+  // Replaces the leaves (e.g. from a checkpoint). Throws
+  // std::invalid_argument, saying why, unless they tile the domain without
+  // overlap, lie within max_level and keep 2:1 balance.
+  void set_leaves(const std::vector<LogicalLocation>& leaves);
+
   // Whether every pair of leaves that touch (faces, edges, corners, across
   // periodic boundaries) differs by at most one level.
   bool is_balanced() const;
