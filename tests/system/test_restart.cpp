@@ -10,6 +10,8 @@
 
 #include <filesystem>
 #include <random>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -177,4 +179,43 @@ TEST(Restart, RefusesMissingDamagedForeignAndMeshChangingRestarts) {
   const auto both = run_in(d, "deck.yaml --restart out/run.checkpoint");
   EXPECT_EQ(both.code, 2);
   EXPECT_NE(both.output.find("give a deck or --restart CHECKPOINT, not both"), std::string::npos) << both.output;
+}
+
+// An adaptive mesh (mesh.adapt) changes its tree as the shock and the cloud
+// move; a restart must go on from the checkpoint's tree, not rebuild one
+// from the deck, and give the same files as the uninterrupted run.
+TEST(Restart, AdaptiveMeshContinuesOnItsTree) {
+  std::string deck = kDeck;
+  const std::string mesh = "mesh: {dim: 1, cells: [800], block_cells: [100], lower: [0.0], upper: [0.5]}\n";
+  deck.replace(deck.find(mesh), mesh.size(),
+               "mesh: {dim: 1, cells: [100], block_cells: [10], lower: [0.0], upper: [0.5], max_level: 2,\n"
+               "       adapt: {every: 3, criteria: [{field: gas.rho, method: loehner, refine: 0.3, derefine: 0.1},\n"
+               "                                    {field: solid.alpha_total, method: gradient, refine: 1e-4}]}}\n");
+  const auto ref = fresh_temp_dir("restart_amr_reference");
+  write_text_file(ref, "deck.yaml", deck);
+  const auto whole = run_in(ref, "deck.yaml");
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  // The tree really changed during the run: mesh.blocks takes several values.
+  std::istringstream history(read_text_file(ref / "out" / "history.csv"));
+  std::string line, cell;
+  std::getline(history, line);
+  int column = 0, found = -1;
+  for (std::istringstream header(line); std::getline(header, cell, ','); ++column)
+    if (cell == "mesh.blocks") found = column;
+  ASSERT_GE(found, 0);
+  std::set<std::string> block_counts;
+  while (std::getline(history, line)) {
+    std::istringstream row(line);
+    for (int c = 0; c <= found; ++c) std::getline(row, cell, ',');
+    block_counts.insert(cell);
+  }
+  EXPECT_GT(block_counts.size(), 2u);
+  const auto d = fresh_temp_dir("restart_amr");
+  write_text_file(d, "deck.yaml", deck);
+  const auto first = run_in(d, "deck.yaml problem.t_end=1.0e-4 output.checkpoint_dt=5.0e-5");
+  ASSERT_EQ(first.code, 0) << first.output;
+  const auto second = run_in(d, "--restart out/run.checkpoint problem.t_end=2.0e-4 output.checkpoint_dt=0");
+  ASSERT_EQ(second.code, 0) << second.output;
+  for (const std::string f : {"history.csv", "run.xdmf", "run.00003.h5", "run.00004.h5"})
+    EXPECT_TRUE(read_text_file(ref / "out" / f) == read_text_file(d / "out" / f)) << f << " differs";
 }
