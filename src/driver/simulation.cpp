@@ -175,7 +175,8 @@ void Simulation::set_tree(const BlockTree& tree) {
 
 void Simulation::fill_ghosts_and_primitives() {
   const BlockGrid& g = mesh_.grid();
-  fill_ghosts(fields_.U, mesh_, ghost_rules_);
+  fill_ghosts(fields_.U, mesh_, ghost_rules_,
+              ConservedStateAdmissible{layout_, config_.eos, config_.granular.bins, config_.granular.alpha_max_single});
   if (granular()) {
     Kokkos::parallel_for("granular::conserved_to_primitive", all_cells(g),
                          MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins});

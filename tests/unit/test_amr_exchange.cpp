@@ -210,3 +210,49 @@ TEST(AmrExchange, FineFaceFluxMakesTheDivergenceSumToZero) {
     EXPECT_LT(after, 1e-14);
   }
 }
+
+namespace {
+
+// A check that no prolonged state passes.
+struct RejectAll {
+  KOKKOS_INLINE_FUNCTION bool operator()(const gs::FieldView&, int, int, int, int) const { return false; }
+};
+
+}  // namespace
+
+// Where the physics rejects a prolonged ghost state, the ghost takes its
+// coarse cell's state: with every prolonged state rejected, each ghost in the
+// domain holds either the linear field at its own centre (copied or
+// restricted) or at the centre of the coarse cell covering it.
+TEST(AmrExchange, InadmissibleProlongedGhostsTakeTheCoarseState) {
+  const auto g = square_grid(gs::GeometryKind::Cartesian, 8, 4);
+  const auto mesh = three_level_mesh(g, all(gs::BoundaryKind::Outflow));
+  const int ng = g.ng;
+  gs::FieldView U("U", mesh.grid().num_blocks(), 1, g.extent(2), g.extent(1), g.extent(0));
+  auto h = Kokkos::create_mirror_view(U);
+  const auto& boxes = mesh.boxes();
+  auto f = [](double x, double y) { return 1.0 + 2.0 * x + 3.0 * y; };
+  for (size_t b = 0; b < boxes.size(); ++b)
+    for (int j = 0; j < g.extent(1); ++j)
+      for (int i = 0; i < g.extent(0); ++i) h(b, 0, 0, j, i) = f(boxes[b].center(0, i, ng), boxes[b].center(1, j, ng));
+  Kokkos::deep_copy(U, h);
+  gs::fill_ghosts(U, mesh, plain_rules(1), RejectAll{});
+  Kokkos::deep_copy(h, U);
+  int own = 0, coarse = 0, other = 0;
+  for (size_t b = 0; b < boxes.size(); ++b)
+    for (int j = 0; j < g.extent(1); ++j)
+      for (int i = 0; i < g.extent(0); ++i) {
+        const bool interior = i >= ng && i < ng + g.cells[0] && j >= ng && j < ng + g.cells[1];
+        const double x = boxes[b].center(0, i, ng), y = boxes[b].center(1, j, ng);
+        if (interior || x < 0 || x > 1 || y < 0 || y > 1) continue;
+        const double dc = 2 * boxes[b].dx[0];
+        const double xc = (std::floor(x / dc) + 0.5) * dc, yc = (std::floor(y / dc) + 0.5) * dc;
+        const double v = h(b, 0, 0, j, i);
+        if (std::fabs(v - f(x, y)) < 1e-12) ++own;
+        else if (std::fabs(v - f(xc, yc)) < 1e-12) ++coarse;
+        else ++other;
+      }
+  std::printf("ghosts: %d at their own centre, %d the coarse state, %d other\n", own, coarse, other);
+  EXPECT_GT(coarse, 100);
+  EXPECT_EQ(other, 0);
+}

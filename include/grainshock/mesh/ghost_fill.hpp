@@ -16,6 +16,7 @@
 #include <Kokkos_Core.hpp>
 
 #include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/cell_policy.hpp"
 #include "grainshock/mesh/boundary.hpp"
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/mesh/mesh.hpp"
@@ -32,6 +33,15 @@ struct GhostComponentRules {
   Kokkos::View<double* [6]> inflow;       // (component, face)
 };
 
+// Every state admissible: the mesh's own default where no physics says more.
+struct AnyState {
+  KOKKOS_INLINE_FUNCTION bool operator()(const FieldView&, int, int, int, int) const { return true; }
+};
+
+// ADMISSIBLE: bool operator()(const FieldView&, int b, int k, int j, int i),
+// the physics' check of a prolonged ghost state; where it fails, the ghost
+// takes the coarse cell's state (the slopes are dropped).
+template <class Admissible = AnyState>
 struct FillGhostCells {
   FieldView U;
   BlockGrid grid;
@@ -41,6 +51,7 @@ struct FillGhostCells {
   BlockNeighbors nbr;
   int ncomp;
   bool prolong_pass;  // false: same level, finer, boundaries; true: coarser
+  Admissible admissible;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     const int local[3] = {i, j, k};
@@ -170,10 +181,23 @@ struct FillGhostCells {
       }
       store(b, c, k, j, i, u, mirrored);
     }
+    if (admissible(U, b, k, j, i)) return;
+    for (int c = 0; c < ncomp; ++c) store(b, c, k, j, i, U(s, c, ic[2], ic[1], ic[0]), mirrored);
   }
 };
 
 // Fills every ghost cell of U on `mesh` (both passes).
+template <class Admissible>
+void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules, const Admissible& admissible) {
+  const BlockGrid& g = mesh.grid();
+  FillGhostCells<Admissible> fill{U, g, mesh.boundary(), rules, mesh.geometry(), mesh.neighbors(),
+                                  static_cast<int>(U.extent(1)), false, admissible};
+  Kokkos::parallel_for("mesh::fill_ghost_cells", all_cells(g), fill);
+  if (!mesh.multilevel()) return;
+  fill.prolong_pass = true;
+  Kokkos::parallel_for("mesh::prolong_ghost_cells", all_cells(g), fill);
+}
+
 void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules);
 
 }  // namespace grainshock
