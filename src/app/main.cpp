@@ -48,6 +48,10 @@ int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg, const gra
   const auto summary = grainshock::run_to_end(sim, deck, true, restart ? &restart->progress : nullptr);
   std::printf("grainshock: %ld steps to t = %.6g s in %.2f s (%.3e cell-updates/s); output in %s\n", summary.steps,
               summary.time, summary.wall_seconds, summary.cell_updates_per_second, summary.output_dir.c_str());
+  if (cfg.refinement.max_level > 0)
+    std::printf("grainshock: %d blocks (%lld cells) at the end, finest level %d; %ld regrids in %.2f s\n",
+                sim.grid().num_blocks(), sim.grid().interior_cells(), sim.mesh().tree().finest_level(), sim.regrids(),
+                sim.regrid_seconds());
   if (summary.stopped_at_wall_time)
     std::printf("grainshock: stopped at problem.wall_time (%.6g s) before t_end; continue with: grainshock --restart "
                 "%s\n",

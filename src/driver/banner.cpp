@@ -29,8 +29,16 @@ std::string startup_banner(const RunConfig& cfg, const Deck& deck) {
   b << "\n  backend  Kokkos " << Kokkos::DefaultExecutionSpace::name() << ", "
     << Kokkos::DefaultExecutionSpace().concurrency() << " thread(s) (set with --kokkos-threads=N or OMP_NUM_THREADS)\n"
     << "  mesh     " << g.dim << "D, " << times(total, g.dim) << " cells in " << times(g.blocks, g.dim)
-    << " blocks of " << times(g.cells, g.dim) << "\n"
-    << "  physics  ";
+    << " blocks of " << times(g.cells, g.dim);
+  const RefinementConfig& r = cfg.refinement;
+  if (r.max_level > 0) {
+    int finest[3];
+    for (int d = 0; d < 3; ++d) finest[d] = total[d] << (d < g.dim ? r.max_level : 0);
+    b << " on level 0; up to " << r.max_level << " more (finest as " << times(finest, g.dim) << "), "
+      << r.zones.size() << " zone(s)";
+    if (!r.criteria.empty()) b << ", " << r.criteria.size() << " criteria every " << r.every << " steps";
+  }
+  b << "\n  physics  ";
   if (cfg.granular.bins.n == 0) b << "gas only";
   for (int l = 0; l < cfg.granular.bins.n; ++l) {
     const auto& m = cfg.granular.bins.mat[l];

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "grainshock/driver/refinement.hpp"
 #include "grainshock/io/snapshot.hpp"
 #include "grainshock/state/fields.hpp"
 
@@ -51,14 +52,17 @@ MemoryEstimate estimate_memory(const RunConfig& cfg) {
   MemoryEstimate e;
   long long per_block = 1;
   for (int d = 0; d < 3; ++d) per_block *= g.extent(d);
-  e.cells_with_ghosts = per_block * g.num_blocks();
+  // The initial tree the zones give (mesh.adapt may grow it as the run goes).
+  const long long blocks = cfg.refinement.max_level > 0 ? initial_tree(cfg).num_leaves() : g.num_blocks();
+  e.cells_with_ghosts = per_block * blocks;
   long long doubles = SolutionFields::components_per_cell(g.dim, v, cfg.integrator == Integrator::Rk4);
   if (v.nbins > 0) doubles += v.num_conserved();  // the start-of-step copy for step retries
   e.field_bytes_per_cell = 8.0 * doubles;
   e.field_bytes = e.field_bytes_per_cell * static_cast<double>(e.cells_with_ghosts);
   // A snapshot holds each output field once in host arrays and once in the
   // HDF5 file image; GPU builds also mirror W and C to the host.
-  const double outputs = 2.0 * 8.0 * snapshot_field_names(v).size() * static_cast<double>(g.interior_cells());
+  const double interior = static_cast<double>(blocks) * g.cells[0] * g.cells[1] * g.cells[2];
+  const double outputs = 2.0 * 8.0 * snapshot_field_names(v).size() * interior;
   const double mirrors = kFieldsOnHost ? 0.0
                                        : 8.0 * (v.num_primitive() + (v.nbins > 0 ? v.num_closures() : 0)) *
                                              static_cast<double>(e.cells_with_ghosts);

@@ -6,10 +6,8 @@ namespace grainshock {
 
 namespace {
 
-// The lowest level the zones hold a block at.
-int zone_level(const Mesh& mesh, const RefinementConfig& refinement, size_t b) {
-  const BlockGrid& g = mesh.grid();
-  const BlockBox& box = mesh.boxes()[b];
+// The lowest level the zones hold a block with box `box` at.
+int zone_level(const BlockGrid& g, const RefinementConfig& refinement, const BlockBox& box) {
   double lo[3], hi[3];
   for (int d = 0; d < 3; ++d) lo[d] = box.lower[d], hi[d] = box.upper(d, g.cells[d]);
   int want = 0;
@@ -44,7 +42,7 @@ std::vector<int> adaptation_flags(const Mesh& mesh, const RefinementConfig& refi
       refine = refine || seen[c] > refinement.criteria[c].refine;
       coarsen = coarsen && seen[c] < refinement.criteria[c].derefine;
     }
-    const int level = mesh.boxes()[b].level, held = zone_level(mesh, refinement, b);
+    const int level = mesh.boxes()[b].level, held = zone_level(mesh.grid(), refinement, mesh.boxes()[b]);
     if (refine || level < held)
       flags[b] = 1;
     else if (coarsen && level > held)
@@ -53,21 +51,19 @@ std::vector<int> adaptation_flags(const Mesh& mesh, const RefinementConfig& refi
   return flags;
 }
 
-std::vector<int> zone_refinement_flags(const Mesh& mesh, const RefinementConfig& refinement) {
-  std::vector<int> flags(mesh.boxes().size(), 0);
-  for (size_t b = 0; b < flags.size(); ++b)
-    if (mesh.boxes()[b].level < zone_level(mesh, refinement, b)) flags[b] = 1;
-  return flags;
-}
-
 BlockTree initial_tree(const RunConfig& config) {
-  Mesh mesh(config.grid, config.boundary, Mesh::root_tree(config.grid, config.boundary, config.refinement.max_level));
+  BlockTree tree = Mesh::root_tree(config.grid, config.boundary, config.refinement.max_level);
   for (int pass = 0; pass < config.refinement.max_level; ++pass) {
-    const std::vector<int> flags = zone_refinement_flags(mesh, config.refinement);
-    if (std::none_of(flags.begin(), flags.end(), [](int f) { return f != 0; })) break;
-    mesh.adapt(flags);
+    std::vector<int> flags(tree.num_leaves(), 0);
+    bool any = false;
+    for (int n = 0; n < tree.num_leaves(); ++n) {
+      const LogicalLocation& loc = tree.leaves()[n];
+      if (loc.level < zone_level(config.grid, config.refinement, block_box(config.grid, loc))) flags[n] = 1, any = true;
+    }
+    if (!any) break;
+    tree.adapt(flags);
   }
-  return mesh.tree();
+  return tree;
 }
 
 }  // namespace grainshock

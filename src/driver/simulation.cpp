@@ -1,6 +1,7 @@
 #include "grainshock/driver/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -162,7 +163,11 @@ bool Simulation::adapt_mesh(const std::vector<int>& flags) {
 bool Simulation::regrid_if_due() {
   const auto& r = config_.refinement;
   if (r.criteria.empty() || r.every <= 0 || step_ % r.every != 0) return false;
-  return adapt_mesh(adaptation_flags());
+  const auto start = std::chrono::steady_clock::now();
+  const bool changed = adapt_mesh(adaptation_flags());
+  Kokkos::fence();
+  regrid_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return changed;
 }
 
 void Simulation::set_tree(const BlockTree& tree) {

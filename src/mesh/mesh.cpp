@@ -11,7 +11,9 @@ bool periodic_along(const BoundarySet& bc, int d) {
   return bc.kind[d][0] == BoundaryKind::Periodic && bc.kind[d][1] == BoundaryKind::Periodic;
 }
 
-BlockBox box_of(const BlockGrid& g, const LogicalLocation& loc) {
+}  // namespace
+
+BlockBox block_box(const BlockGrid& g, const LogicalLocation& loc) {
   BlockBox box;
   box.level = loc.level;
   const double scale = 1.0 / static_cast<double>(1LL << loc.level);
@@ -27,8 +29,6 @@ BlockBox box_of(const BlockGrid& g, const LogicalLocation& loc) {
   }
   return box;
 }
-
-}  // namespace
 
 BlockTree Mesh::root_tree(const BlockGrid& root, const BoundarySet& bc, int max_level) {
   const std::array<int, 3> blocks = {root.blocks[0], root.blocks[1], root.blocks[2]};
@@ -60,7 +60,7 @@ void Mesh::rebuild() {
   boxes_.clear();
   multilevel_ = false;
   for (const auto& loc : leaves) {
-    boxes_.push_back(box_of(grid_, loc));
+    boxes_.push_back(block_box(grid_, loc));
     if (loc.level != leaves.front().level) multilevel_ = true;
   }
   geometry_ = make_block_geometry(grid_, boxes_);

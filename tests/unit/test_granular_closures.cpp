@@ -638,3 +638,20 @@ TEST(PairRestitution, EveryPairTermUsesTheSameRule) {
   const double none[2] = {0, 0};
   EXPECT_EQ(gg::mixture_restitution(none, r, mixed, 2, 0.42), 0.42);
 }
+
+// A bin carried down to a denormal trace (alpha 2.7e-322, met at the dilute
+// edge of dust lifted off a layer) next to an absent one: every closure of
+// the cell is finite.
+TEST(GranularClosuresTrace, DenormalTraceGivesFiniteClosures) {
+  const double alpha[2] = {0.0, 2.71736e-322}, rho[2] = {1300.0, 1300.0}, d[2] = {80e-6, 10e-6},
+               theta[2] = {0.0, 0.0}, e[2] = {0.9, 0.9};
+  const double alpha_max = gg::yu_standish_max_packing(alpha, d, 0.65, 2);
+  EXPECT_TRUE(std::isfinite(alpha_max)) << alpha_max;
+  gg::FrictionParams fp;
+  const double c = gg::mixture_compaction_speed(alpha, rho, theta, 2, 0.9, alpha_max, fp);
+  EXPECT_TRUE(std::isfinite(c)) << c;
+  for (int l = 0; l < 2; ++l) {
+    const double p = gg::solids_pressure_poly(l, alpha, rho, d, theta, 2, e, gg::RdfModel::Lebowitz);
+    EXPECT_TRUE(std::isfinite(p)) << l << " " << p;
+  }
+}

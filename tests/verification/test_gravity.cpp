@@ -205,6 +205,8 @@ TEST(Gravity, RestingLayerStaysPut) {
     EXPECT_LT(dp_floor, 2 * weight);
     EXPECT_LT(theta, 1e-4);
     EXPECT_EQ(sim.retried_steps(), 0);
-    if (two_d) EXPECT_LT(horizontal, 1e-12);
+    if (two_d) {
+      EXPECT_LT(horizontal, 1e-12);
+    }
   }
 }

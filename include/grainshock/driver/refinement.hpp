@@ -10,10 +10,6 @@
 
 namespace grainshock {
 
-// Per block of `mesh`: +1 where a zone asks for a finer level than the
-// block's, 0 elsewhere.
-std::vector<int> zone_refinement_flags(const Mesh& mesh, const RefinementConfig& refinement);
-
 // Per block, per criterion: the indicator over the block (offset 13) and
 // over its cells within the buffer of each face, edge and corner
 // (mesh/refinement_indicator.hpp), on the host.
@@ -26,7 +22,8 @@ using BlockIndicators = std::vector<std::array<double, 27>>;
 std::vector<int> adaptation_flags(const Mesh& mesh, const RefinementConfig& refinement,
                                   const std::vector<BlockIndicators>& per_criterion);
 
-// The root tree refined until every block meets the deck's zones.
+// The root tree refined until every block meets the deck's zones (host
+// only: no device memory, so the memory estimate can use it).
 BlockTree initial_tree(const RunConfig& config);
 
 }  // namespace grainshock

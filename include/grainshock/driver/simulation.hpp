@@ -64,6 +64,8 @@ class Simulation {
   // After a step: regrids where mesh.adapt.every says one is due.
   bool regrid_if_due();
   long regrids() const { return regrids_; }
+  // Wall seconds spent in regrid_if_due (criteria, tree, transfer).
+  double regrid_seconds() const { return regrid_seconds_; }
   // Coarse cells whose prolonged children fell back to the coarse state.
   long regrid_fallback_cells() const { return regrid_fallback_cells_; }
   // Rebuilds the mesh as `tree` (a restart) and sizes the fields for it.
@@ -104,6 +106,7 @@ class Simulation {
   double clipped_mass_ = 0;
   long retried_steps_ = 0;
   long regrids_ = 0, regrid_fallback_cells_ = 0;
+  double regrid_seconds_ = 0;
   FieldView backup_;  // start-of-step state for retries (granular runs only)
 };
 

@@ -36,6 +36,9 @@ struct CoarseFineFace {
   int fine_face[3] = {0, 0, 0};
 };
 
+// The box of the block at `loc` on the root grid `root` (host only).
+BlockBox block_box(const BlockGrid& root, const LogicalLocation& loc);
+
 class Mesh {
  public:
   // The root grid refined as `tree` says (tree.root_blocks() must match the grid's).

@@ -49,11 +49,12 @@ KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
   double ds[kMaxBins], xs[kMaxBins], ams[kMaxBins];
   const int n = nbins < kMaxBins ? nbins : kMaxBins;
   const double at = total_solids_fraction(alpha, n);
-  const double inv_at = at > 0.0 ? 1.0 / at : 0.0;
   for (int k = 0; k < n; ++k) {
     // insertion sort, descending d (coarse first)
     const double dk = d[k];
-    const double xk = detail::nonneg(alpha[k]) * inv_at;
+    // A quotient, not a product with 1/at: at a denormal trace (2.7e-322 met
+    // at the edge of lifted dust) 1/at overflows and 0 * inf gave NaN.
+    const double xk = at > 0.0 ? detail::nonneg(alpha[k]) / at : 0.0;
     const double ak = alpha_max_bin[k];
     int p = k;
     while (p > 0 && ds[p - 1] < dk) {

@@ -1,0 +1,72 @@
+# A Mach 1.4 shock over a layer of mixed dust on a channel floor (thesis
+# Sec. 5.3, Tables 5.4-5.5, case I; the experiments of Chowdhury et al.):
+# a 3 m x 0.2 m channel in air at 67 kPa / 295 K, a 1.27 cm layer of 80 um
+# and 10 um grains (1300 kg/m^3, alpha 0.235 each) on the floor, gravity on,
+# the shock started at x = 0.1 m and run until it is near x = 2.2 m. The
+# layer edge (alpha = 5e-5 per bin) above the initial top, against the
+# distance behind the shock, is in NAME.lifting.NNNNN.csv; plot it with
+#   tools/gs_python tools/plot_lifting.py OUT/*.lifting.00008.csv --out lift.png
+#
+# Mesh: 240 x 16 root cells (1.25 cm) and 2 levels (finest 3.1 mm, 4 cells
+# across the layer); the layer and 3 mm above it stay on the finest level,
+# the shock and the lifted dust refine as they go. About 4 minutes on 2
+# cores. mesh.max_level=3 mesh.refine[0].level=3 (1.56 mm) took 24 minutes
+# (4751 steps, 108 288 cells at the end, 3.3e5 cell updates/s). The thesis
+# used 5 levels (156 um finest): mesh.max_level=5 mesh.refine[0].level=5
+# (cost grows ~8x per level: a cluster run).
+#
+# Known gap (see the closing note of the dust-layer issue): at 1.56 mm the
+# layer edge behind the shock rises by one cell only, where the thesis
+# (Fig. 5.10) shows centimetres; only the dust blown off the layer's front
+# end at the inflow face rises (to 6-14 cm). Not yet understood.
+#
+# Variants (overrides):
+#   case II (Table 5.5):        granular.bins[0].diameter=120e-6
+#   Table 5.6, 1000/1500:        granular.bins[0].diameter=10e-6 granular.bins[0].density=1000
+#                                granular.bins[1].density=1500 (and 1000/3000 with 3000)
+#   zero granular temperature (Fig. 5.19): granular.terms.pte=false
+#   lift coefficient (Fig. 5.21):          granular.lift_coefficient=0.25 (or granular.terms.lift=false)
+# The ends are zero-gradient (outflow) and an inflow of the post-shock state,
+# not the thesis' non-reflecting ones (not in grainshock yet); the shock
+# stays well clear of the right end.
+problem:
+  name: dust_layer_case1
+  t_end: 4.4e-3
+mesh:
+  dim: 2
+  cells: [240, 16]
+  block_cells: [16, 16]
+  lower: [0.0, 0.0]
+  upper: [3.0, 0.2]
+  max_level: 2
+  refine:
+    - {shape: box, lower: [0.0, 0.0], upper: [3.0, 0.016], level: 2}
+  adapt:
+    every: 4
+    buffer: 3
+    criteria:
+      - {field: gas.p, method: loehner, refine: 0.3, derefine: 0.1}
+      - {field: solid.alpha_total, method: gradient, refine: 2.0e-4, derefine: 5.0e-5}
+boundary:
+  x_lower: inflow
+  x_lower_inflow: {post_shock: true}
+  x_upper: outflow
+  y_lower: reflecting
+  y_upper: reflecting
+gas: {gamma: 1.4, molecular_weight: 0.0289647}
+granular:
+  bins:
+    - {name: d80, diameter: 80.0e-6, density: 1300.0}
+    - {name: d10, diameter: 10.0e-6, density: 1300.0}
+  terms: {gravity: true, lift: true}
+  gravity: [0.0, -9.81]
+initial:
+  state: {T: 295.0, p: 67000.0}
+  shock: {mach: 1.4, position: 0.1, axis: x, direction: positive}
+  regions:
+    - {shape: box, lower: [0.0, 0.0], upper: [3.0, 0.0127],
+       state: {T: 295.0, p: 67000.0, bins: [{alpha: 0.235}, {alpha: 0.235}]}}
+output:
+  dir: output/dust_layer_2d_case1
+  dt: 5.0e-4
+  lifting: {layer_top: 0.0127}
