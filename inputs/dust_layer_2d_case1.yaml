@@ -11,9 +11,12 @@
 # across the layer); the layer and 3 mm above it stay on the finest level,
 # the shock and the lifted dust refine as they go. About 4 minutes on 2
 # cores. mesh.max_level=3 mesh.refine[0].level=3 (1.56 mm) took 24 minutes
-# (4751 steps, 108 288 cells at the end, 3.3e5 cell updates/s). The thesis
-# used 5 levels (156 um finest): mesh.max_level=5 mesh.refine[0].level=5
-# (cost grows ~8x per level: a cluster run).
+# (4751 steps, 108 288 cells at the end, 3.3e5 cell updates/s). The thesis'
+# resolution, 5 levels over 5 mm root cells (156 um finest):
+#   "mesh.cells=[600, 40]" mesh.block_cells=[20,20] mesh.max_level=5 mesh.refine[0].level=5
+# --check: 2.8 million cells at the start, about 4.7 GB; some 4e4 steps of
+# ~3e6 cells, ~1e11 cell updates: about 100 hours on 2 cores at 3.3e5 cell
+# updates/s, i.e. a cluster run (MPI is not in grainshock yet).
 #
 # Known gap (see the closing note of the dust-layer issue): at 1.56 mm the
 # layer edge behind the shock rises by one cell only, where the thesis
@@ -22,8 +25,9 @@
 #
 # Variants (overrides):
 #   case II (Table 5.5):        granular.bins[0].diameter=120e-6
-#   Table 5.6, 1000/1500:        granular.bins[0].diameter=10e-6 granular.bins[0].density=1000
-#                                granular.bins[1].density=1500 (and 1000/3000 with 3000)
+#   Table 5.6, both 80 um, 1000/1500 kg/m^3: granular.bins[1].diameter=80e-6
+#                                granular.bins[0].density=1000 granular.bins[1].density=1500
+#                                (case II: granular.bins[1].density=3000)
 #   zero granular temperature (Fig. 5.19): granular.terms.pte=false
 #   lift coefficient (Fig. 5.21):          granular.lift_coefficient=0.25 (or granular.terms.lift=false)
 # The ends are zero-gradient (outflow) and an inflow of the post-shock state,
