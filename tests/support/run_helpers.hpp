@@ -56,6 +56,23 @@ void paint_state(Simulation& sim, StateAt state_at) {
   Kokkos::deep_copy(sim.fields().U, U);
 }
 
+// A dense disc (rho 4, one 50 um bin at alpha 0.05) carried at (2, 1) m/s
+// across a periodic unit box; `mesh` is the deck's mesh line ("mesh: {...}").
+// Its trailing edge clips bin mass, and on an adaptive mesh its edge moves
+// the refined blocks.
+inline std::string advected_dusty_disc_deck(const std::string& mesh, double t_end) {
+  return "problem: {t_end: " + std::to_string(t_end) + "}\n" + mesh +
+         "\n"
+         "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n"
+         "granular:\n"
+         "  bins: [{diameter: 50.0e-6, density: 2500.0, cv: 800.0}]\n"
+         "initial:\n"
+         "  state: {rho: 1.0, p: 2.5, u: 2.0, v: 1.0}\n"
+         "  regions:\n"
+         "    - {shape: sphere, center: [0.3, 0.4], radius: 0.12,\n"
+         "       state: {rho: 4.0, p: 2.5, u: 2.0, v: 1.0, bins: [{alpha: 0.05, u: 2.0, v: 1.0}]}}\n";
+}
+
 inline int field_index(const Snapshot& s, const std::string& name) {
   for (size_t f = 0; f < s.names.size(); ++f)
     if (s.names[f] == name) return static_cast<int>(f);

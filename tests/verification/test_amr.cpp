@@ -311,19 +311,11 @@ TEST(AmrAdaptive, SodFollowsTheWavesForFewerCellUpdates) {
 // stay at round-off while the tree changes (the bin's mass less what the
 // positivity clip added at the disc's trailing edge).
 TEST(AmrAdaptive, RegridsOfAPeriodicRunConserveToRoundOff) {
-  const std::string deck =
-      "problem: {t_end: 0.15}\n"
+  const std::string deck = gs::testing::advected_dusty_disc_deck(
       "mesh: {dim: 2, cells: [32, 32], block_cells: [8, 8], lower: [0, 0], upper: [1, 1], max_level: 2,\n"
       "       adapt: {every: 2, criteria: [{field: gas.rho, method: loehner, refine: 0.5, derefine: 0.15},\n"
-      "                                    {field: solid.alpha_total, method: gradient, refine: 2e-3}]}}\n"
-      "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n"
-      "granular:\n"
-      "  bins: [{diameter: 50.0e-6, density: 2500.0, cv: 800.0}]\n"
-      "initial:\n"
-      "  state: {rho: 1.0, p: 2.5, u: 2.0, v: 1.0}\n"
-      "  regions:\n"
-      "    - {shape: sphere, center: [0.3, 0.4], radius: 0.12,\n"
-      "       state: {rho: 4.0, p: 2.5, u: 2.0, v: 1.0, bins: [{alpha: 0.05, u: 2.0, v: 1.0}]}}\n";
+      "                                    {field: solid.alpha_total, method: gradient, refine: 2e-3}]}}",
+      0.15);
   auto sim = gs::testing::make_simulation(deck);
   const int blocks0 = sim.grid().num_blocks();
   ASSERT_EQ(sim.mesh().tree().finest_level(), 2);

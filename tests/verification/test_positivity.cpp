@@ -50,17 +50,8 @@ TEST(Positivity, BlastTubeStaysPositiveEveryStep) {
 // stays at its initial value to round-off. (Summing the stages' clips
 // instead overstated it by ~15 % here: 6e-8 of the bin mass.)
 TEST(Positivity, ClippedMassIsWhatTheStepAdded) {
-  const std::string deck =
-      "problem: {t_end: 0.1}\n"
-      "mesh: {dim: 2, cells: [64, 64], block_cells: [16, 16], lower: [0, 0], upper: [1, 1]}\n"
-      "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n"
-      "granular:\n"
-      "  bins: [{diameter: 50.0e-6, density: 2500.0, cv: 800.0}]\n"
-      "initial:\n"
-      "  state: {rho: 1.0, p: 2.5, u: 2.0, v: 1.0}\n"
-      "  regions:\n"
-      "    - {shape: sphere, center: [0.3, 0.4], radius: 0.12,\n"
-      "       state: {rho: 4.0, p: 2.5, u: 2.0, v: 1.0, bins: [{alpha: 0.05, u: 2.0, v: 1.0}]}}\n";
+  const std::string deck = gs::testing::advected_dusty_disc_deck(
+      "mesh: {dim: 2, cells: [64, 64], block_cells: [16, 16], lower: [0, 0], upper: [1, 1]}", 0.1);
   auto sim = gs::testing::make_simulation(deck);
   const int bin = sim.layout().bin_density(0);
   const double m0 = sim.totals()[bin];
