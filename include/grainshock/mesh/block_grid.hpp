@@ -30,7 +30,6 @@ struct BlockGrid {
   // Extent of a block including ghosts.
   KOKKOS_INLINE_FUNCTION int extent(int d) const { return cells[d] + 2 * ghosts(d); }
   KOKKOS_INLINE_FUNCTION int num_blocks() const { return nblocks; }
-  KOKKOS_INLINE_FUNCTION int root_blocks() const { return blocks[0] * blocks[1] * blocks[2]; }
   // Cells along d of the whole domain on level 0.
   KOKKOS_INLINE_FUNCTION int total_cells(int d) const { return cells[d] * blocks[d]; }
   long long interior_cells() const {
