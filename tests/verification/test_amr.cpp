@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tests/support/equilibrium_decks.hpp"
 #include "tests/support/exact_riemann.hpp"
 #include "tests/support/run_helpers.hpp"
 
@@ -29,12 +30,7 @@ std::string periodic_amr_deck(const std::string& bins) {
          "    - {shape: box, lower: [0.0, 0.3], upper: [1.0, 0.5], level: 1}\n"
          "    - {shape: sphere, center: [0.3, 0.4], radius: 0.08, level: 2}\n"
          "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n" +
-         bins +
-         "initial:\n"
-         "  state: {rho: 1.0, p: 2.5, u: -0.5}\n"
-         "  regions:\n"
-         "    - {shape: box, lower: [0, 0.25], upper: [1, 0.75], state: {rho: 2.0, p: 2.5, u: 0.5, v: 0.05}}\n"
-         "    - {shape: sphere, center: [0.3, 0.4], radius: 0.1, state: {rho: 4.0, p: 10.0}}\n";
+         bins + gs::testing::kShearLayerInitial;
 }
 
 }  // namespace
@@ -160,11 +156,6 @@ Deviation run_equilibrium(const std::string& deck, const std::vector<std::string
   return worst;
 }
 
-const char* kTwoBins =
-    "granular:\n"
-    "  bins:\n"
-    "    - {diameter: 50.0e-6, density: 2500.0, cv: 800.0}\n"
-    "    - {diameter: 200.0e-6, density: 1000.0, cv: 1500.0}\n";
 
 const std::vector<std::string> kSourcesOff = {"granular.terms.drag=false", "granular.terms.bin_drag=false",
                                               "granular.terms.heat_transfer=false", "granular.terms.pte=false"};
@@ -179,31 +170,14 @@ const std::vector<std::string> kSourcesOff = {"granular.terms.drag=false", "gran
 // as in the one-level test: 1e-12 with the sources off, 1e-11 (p) and 1e-10
 // (u) with the defaults (the PTE round-off amplifier described there).
 TEST(AmrEquilibrium, AlphaJumpsAcrossLevelChangesKeepPressureAndVelocityUniform) {
-  const std::string deck1d = std::string("problem: {t_end: 1.0}\n") +
-                             "mesh: {dim: 1, cells: [100], block_cells: [10], lower: [0.0], upper: [1.0],"
-                             " max_level: 2, refine: [{shape: box, lower: [0.35], upper: [0.55], level: 2}]}\n"
-                             "boundary: {x_lower: periodic, x_upper: periodic}\n" +
-                             kTwoBins +
-                             "initial:\n"
-                             "  state: {T: 300.0, p: 1.0e5, u: 10.0}\n"
-                             "  regions:\n"
-                             "    - {shape: box, lower: [0.2], upper: [0.6], state: {T: 300.0, p: 1.0e5, u: 10.0,"
-                             " bins: [{alpha: 0.2, u: 10.0}, {alpha: 0.1, u: 10.0}]}}\n"
-                             "    - {shape: box, lower: [0.5], upper: [0.8], state: {T: 300.0, p: 1.0e5, u: 10.0,"
-                             " bins: [{alpha: 0.0}, {alpha: 0.35, u: 10.0}]}}\n";
-  const std::string deck2d =
-      std::string("problem: {t_end: 1.0}\n") +
+  const std::string deck1d = gs::testing::translating_jumps_1d_deck(
+      "mesh: {dim: 1, cells: [100], block_cells: [10], lower: [0.0], upper: [1.0],"
+      " max_level: 2, refine: [{shape: box, lower: [0.35], upper: [0.55], level: 2}]}\n"
+      "boundary: {x_lower: periodic, x_upper: periodic}\n");
+  const std::string deck2d = gs::testing::translating_discs_2d_deck(
       "mesh: {dim: 2, cells: [32, 32], block_cells: [8, 8], lower: [0.0, 0.0], upper: [1.0, 1.0], max_level: 1,"
       " refine: [{shape: box, lower: [0.3, 0.3], upper: [0.55, 0.7], level: 1}]}\n"
-      "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n" +
-      kTwoBins +
-      "initial:\n"
-      "  state: {T: 300.0, p: 1.0e5, u: 10.0, v: 10.0}\n"
-      "  regions:\n"
-      "    - {shape: sphere, center: [0.5, 0.5], radius: 0.3, state: {T: 300.0, p: 1.0e5, u: 10.0,"
-      " v: 10.0, bins: [{alpha: 0.2, u: 10.0, v: 10.0}, {alpha: 0.1, u: 10.0, v: 10.0}]}}\n"
-      "    - {shape: sphere, center: [0.4, 0.6], radius: 0.12, state: {T: 300.0, p: 1.0e5, u: 10.0,"
-      " v: 10.0, bins: [{alpha: 0.0}, {alpha: 0.4, u: 10.0, v: 10.0}]}}\n";
+      "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n");
   struct Case {
     const char* label;
     const std::string* deck;

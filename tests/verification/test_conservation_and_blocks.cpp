@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include "tests/support/equilibrium_decks.hpp"
 #include "tests/support/run_helpers.hpp"
 
 namespace gs = grainshock;
@@ -17,12 +18,8 @@ std::string shear_layer_deck(int n, int block, const std::string& bc_y) {
          "mesh: {dim: 2, cells: [" + std::to_string(n) + ", " + std::to_string(n) + "], block_cells: [" +
          std::to_string(block) + ", " + std::to_string(block) +
          "], lower: [0, 0], upper: [1, 1]}\n"
-         "boundary: {x_lower: periodic, x_upper: periodic, y_lower: " + bc_y + ", y_upper: " + bc_y + "}\n"
-         "initial:\n"
-         "  state: {rho: 1.0, p: 2.5, u: -0.5}\n"
-         "  regions:\n"
-         "    - {shape: box, lower: [0, 0.25], upper: [1, 0.75], state: {rho: 2.0, p: 2.5, u: 0.5, v: 0.05}}\n"
-         "    - {shape: sphere, center: [0.3, 0.4], radius: 0.1, state: {rho: 4.0, p: 10.0}}\n";
+         "boundary: {x_lower: periodic, x_upper: periodic, y_lower: " + bc_y + ", y_upper: " + bc_y + "}\n" +
+         gs::testing::kShearLayerInitial;
 }
 
 }  // namespace

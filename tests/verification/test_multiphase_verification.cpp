@@ -17,6 +17,7 @@
 #include "grainshock/diagnostics/run_diagnostics.hpp"
 #include "grainshock/physics/granular/friction.hpp"
 #include "grainshock/physics/granular/solids_pressure.hpp"
+#include "tests/support/equilibrium_decks.hpp"
 #include "tests/support/run_helpers.hpp"
 
 namespace gs = grainshock;
@@ -93,11 +94,7 @@ EquilibriumDeviation equilibrium_deviation(gs::Simulation& sim, double p0, const
   return e;
 }
 
-const char* kTwoBins =
-    "granular:\n"
-    "  bins:\n"
-    "    - {diameter: 50.0e-6, density: 2500.0, cv: 800.0}\n"
-    "    - {diameter: 200.0e-6, density: 1000.0, cv: 1500.0}\n";
+const char* const kTwoBins = gs::testing::kEquilibriumBins;
 
 // Runs `steps` steps, sampling the deviations every `every` steps.
 EquilibriumDeviation run_equilibrium(const std::string& deck, const std::vector<std::string>& overrides, int steps,
@@ -184,17 +181,9 @@ void check_equilibrium_case(const EquilibriumCase& c, const EquilibriumDeviation
 // vanishing alpha; the plain relative velocity error where alpha > 1e-6 is
 // printed (1e-14 .. 1e-9), not asserted.
 TEST(MultiphasePressureEquilibrium, OneDimensionalAlphaJumps) {
-  const std::string deck = std::string("problem: {t_end: 1.0}\n") +
-                           "mesh: {dim: 1, cells: [200], block_cells: [50], lower: [0.0], upper: [1.0]}\n"
-                           "boundary: {x_lower: periodic, x_upper: periodic}\n" +
-                           kTwoBins +
-                           "initial:\n"
-                           "  state: {T: 300.0, p: 1.0e5, u: 10.0}\n"
-                           "  regions:\n"
-                           "    - {shape: box, lower: [0.2], upper: [0.6], state: {T: 300.0, p: 1.0e5, u: 10.0,"
-                           " bins: [{alpha: 0.2, u: 10.0}, {alpha: 0.1, u: 10.0}]}}\n"
-                           "    - {shape: box, lower: [0.5], upper: [0.8], state: {T: 300.0, p: 1.0e5, u: 10.0,"
-                           " bins: [{alpha: 0.0}, {alpha: 0.35, u: 10.0}]}}\n";
+  const std::string deck = gs::testing::translating_jumps_1d_deck(
+      "mesh: {dim: 1, cells: [200], block_cells: [50], lower: [0.0], upper: [1.0]}\n"
+      "boundary: {x_lower: periodic, x_upper: periodic}\n");
   const double u0[3] = {10.0, 0, 0};
   for (const auto& c : equilibrium_cases()) {
     double t = 0;
@@ -209,17 +198,9 @@ TEST(MultiphasePressureEquilibrium, OneDimensionalAlphaJumps) {
 // a periodic box, so the alpha jumps cut the grid at every angle and both
 // directions' non-conservative terms act. Same bounds and reasons as in 1D.
 TEST(MultiphasePressureEquilibrium, TwoDimensionalCircularRegionDiagonalVelocity) {
-  const std::string deck = std::string("problem: {t_end: 1.0}\n") +
-                           "mesh: {dim: 2, cells: [48, 48], block_cells: [16, 24], lower: [0.0, 0.0], upper: [1.0, 1.0]}\n"
-                           "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n" +
-                           kTwoBins +
-                           "initial:\n"
-                           "  state: {T: 300.0, p: 1.0e5, u: 10.0, v: 10.0}\n"
-                           "  regions:\n"
-                           "    - {shape: sphere, center: [0.5, 0.5], radius: 0.3, state: {T: 300.0, p: 1.0e5, u: 10.0,"
-                           " v: 10.0, bins: [{alpha: 0.2, u: 10.0, v: 10.0}, {alpha: 0.1, u: 10.0, v: 10.0}]}}\n"
-                           "    - {shape: sphere, center: [0.4, 0.6], radius: 0.12, state: {T: 300.0, p: 1.0e5, u: 10.0,"
-                           " v: 10.0, bins: [{alpha: 0.0}, {alpha: 0.4, u: 10.0, v: 10.0}]}}\n";
+  const std::string deck = gs::testing::translating_discs_2d_deck(
+      "mesh: {dim: 2, cells: [48, 48], block_cells: [16, 24], lower: [0.0, 0.0], upper: [1.0, 1.0]}\n"
+      "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n");
   const double u0[3] = {10.0, 10.0, 0};
   const auto cases = equilibrium_cases();
   for (const auto& c : {cases[0], cases[2]}) {
