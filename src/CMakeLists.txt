@@ -23,11 +23,13 @@ add_library(grainshock_lib STATIC
   io/output_dir.cpp
   io/snapshot.cpp
   io/xdmf_writer.cpp
+  mesh/block_exchange.cpp
   mesh/block_tree.cpp
   mesh/geometry.cpp
   mesh/ghost_fill.cpp
   mesh/mesh.cpp
   mesh/regrid_transfer.cpp
+  parallel/communicator.cpp
   problems/initial_conditions.cpp
   state/fields.cpp
 )
@@ -37,7 +39,8 @@ target_include_directories(grainshock_lib SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(grainshock_lib
   PUBLIC Kokkos::kokkos yaml-cpp grainshock_flags
   PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_C)
-target_compile_definitions(grainshock_lib PRIVATE ${HDF5_DEFINITIONS})
+# MPI is used through its C API only.
+target_compile_definitions(grainshock_lib PRIVATE ${HDF5_DEFINITIONS} OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 
 add_executable(grainshock app/main.cpp)
 target_link_libraries(grainshock PRIVATE grainshock_lib CLI11::CLI11)

@@ -76,3 +76,11 @@ add_test(NAME paraview.readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview
          $<TARGET_FILE:grainshock> --install)
 set_tests_properties(paraview.readers PROPERTIES LABELS paraview TIMEOUT 1200 RUN_SERIAL TRUE
                      SKIP_REGULAR_EXPRESSION "paraview: SKIP")
+
+# MPI: the same decks on 1, 2 and 4 ranks (oversubscribed on small
+# machines) write bitwise the same snapshots; a checkpoint restarts on
+# another rank count; failures stop every rank (tests/mpi/).
+add_test(NAME mpi.rank_independence COMMAND ${PROJECT_SOURCE_DIR}/tools/gs_python
+         ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_independence.py --binary $<TARGET_FILE:grainshock>
+         --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/mpi_runs)
+set_tests_properties(mpi.rank_independence PROPERTIES LABELS mpi TIMEOUT 900)

@@ -1,5 +1,6 @@
 // grainshock DECK.yaml [section.key=value ...] [--check] [--keys]
 // grainshock --restart CHECKPOINT.h5 [section.key=value ...]
+// mpirun -np N grainshock DECK.yaml ...   (the blocks split over N ranks)
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
@@ -22,6 +23,8 @@
 #include "grainshock/driver/simulation.hpp"
 #include "grainshock/io/checkpoint.hpp"
 #include "grainshock/io/output_dir.hpp"
+#include "grainshock/mesh/block_exchange.hpp"
+#include "grainshock/parallel/communicator.hpp"
 
 namespace {
 
@@ -30,28 +33,49 @@ namespace {
 constexpr int kExitRunError = 1;
 constexpr int kExitInputError = 2;
 
+// A failure every rank meets alike (the deck, the numerics' collective
+// checks, output on rank 0): rank 0 says it, every rank exits with `code`.
 int report(const char* kind, const std::string& message, int code) {
-  std::fprintf(stderr, "grainshock: %s: %s\n", kind, message.c_str());
+  if (grainshock::Communicator::root()) std::fprintf(stderr, "grainshock: %s: %s\n", kind, message.c_str());
   return code;
+}
+
+// A failure only this rank may have met: it says so, and with several
+// ranks stops them all (the others would wait for it forever).
+int report_and_stop_all(const char* kind, const std::string& message, int code) {
+  if (!grainshock::Communicator::parallel()) return report(kind, message, code);
+  std::fprintf(stderr, "grainshock: rank %d: %s: %s\n", grainshock::Communicator::rank(), kind, message.c_str());
+  std::fflush(stderr);
+  grainshock::Communicator::abort_all(code);
 }
 
 int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg, const grainshock::Checkpoint* restart,
              const std::string& restart_path) {
-  std::fputs(grainshock::startup_banner(cfg, deck).c_str(), stdout);
+  const bool root = grainshock::Communicator::root();
+  if (root) std::fputs(grainshock::startup_banner(cfg, deck).c_str(), stdout);
   grainshock::Simulation sim(cfg);
   if (restart) {
     grainshock::restore_checkpoint(sim, *restart, restart_path);
-    std::printf("grainshock: continuing from %s at step %ld, t = %.9g s\n", restart_path.c_str(), sim.step(),
+    if (root)
+      std::printf("grainshock: continuing from %s at step %ld, t = %.9g s\n", restart_path.c_str(), sim.step(),
                 sim.time());
   }
   std::fflush(stdout);
   const auto summary = grainshock::run_to_end(sim, deck, true, restart ? &restart->progress : nullptr);
+  const auto& traffic = grainshock::exchange_statistics();
+  const double exchange_seconds = grainshock::Communicator::max(traffic.seconds);
+  const double exchange_bytes = grainshock::Communicator::sum(static_cast<double>(traffic.bytes_sent));
+  const double messages = grainshock::Communicator::sum(static_cast<double>(traffic.messages));
+  if (!root) return 0;
   std::printf("grainshock: %ld steps to t = %.6g s in %.2f s (%.3e cell-updates/s); output in %s\n", summary.steps,
               summary.time, summary.wall_seconds, summary.cell_updates_per_second, summary.output_dir.c_str());
   if (cfg.refinement.max_level > 0)
     std::printf("grainshock: %d blocks (%lld cells) at the end, finest level %d; %ld regrids in %.2f s\n",
-                sim.grid().num_blocks(), sim.grid().interior_cells(), sim.mesh().tree().finest_level(), sim.regrids(),
+                sim.mesh().num_global_blocks(), sim.mesh().global_cells(), sim.mesh().tree().finest_level(), sim.regrids(),
                 sim.regrid_seconds());
+  if (grainshock::Communicator::parallel())
+    std::printf("grainshock: %d ranks; halo exchange %.2f s (slowest rank), %.3g MB in %.0f messages\n",
+                grainshock::Communicator::size(), exchange_seconds, exchange_bytes / 1e6, messages);
   if (summary.stopped_at_wall_time)
     std::printf("grainshock: stopped at problem.wall_time (%.6g s) before t_end; continue with: grainshock --restart "
                 "%s\n",
@@ -85,11 +109,11 @@ int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const gr
   try {
     Kokkos::initialize(argc, argv);
   } catch (const std::exception& e) {
-    return report("error", std::string("cannot start Kokkos: ") + e.what(), kExitRunError);
+    return report_and_stop_all("error", std::string("cannot start Kokkos: ") + e.what(), kExitRunError);
   }
   // On a GPU the fields live in device memory, known only once Kokkos runs.
-  const std::string device_shortfall = grainshock::device_memory_shortfall(
-      grainshock::estimate_memory(cfg), grainshock::available_device_memory());
+  const std::string device_shortfall = grainshock::Communicator::broadcast(
+      grainshock::device_memory_shortfall(grainshock::estimate_memory(cfg), grainshock::available_device_memory()), 0);
   if (!device_shortfall.empty() && !ignore_memory) {
     Kokkos::finalize();
     return report("error", deck.file() + ": mesh: " + device_shortfall, kExitInputError);
@@ -101,10 +125,13 @@ int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const gr
     rc = report("error", e.what(), kExitInputError);
   } catch (const grainshock::Interrupted& e) {
     rc = report("stopped", e.what(), 128 + e.signal());
-  } catch (const std::bad_alloc&) {
-    rc = report("error", "out of memory while running the deck (see --check for its estimate)", kExitRunError);
-  } catch (const std::exception& e) {
+  } catch (const grainshock::RunError& e) {
     rc = report("error", e.what(), kExitRunError);
+  } catch (const std::bad_alloc&) {
+    rc = report_and_stop_all("error", "out of memory while running the deck (see --check for its estimate)",
+                             kExitRunError);
+  } catch (const std::exception& e) {
+    rc = report_and_stop_all("error", e.what(), kExitRunError);
   }
   Kokkos::finalize();
   return rc;
@@ -112,7 +139,7 @@ int start_kokkos_and_run(int argc, char** argv, grainshock::Deck& deck, const gr
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_main(int argc, char** argv) {
   CLI::App app{"grainshock: compressible gas and granular multiphase flow solver"};
   std::string deck_path;
   std::vector<std::string> overrides;
@@ -124,6 +151,9 @@ int main(int argc, char** argv) {
   app.add_flag("--version", print_version, "print the version and exit");
   app.add_flag("--ignore-memory-limit", ignore_memory,
                "run even where the deck's memory estimate exceeds the memory available");
+  bool gpu_aware_mpi = false;
+  app.add_flag("--gpu-aware-mpi", gpu_aware_mpi,
+               "hand MPI device buffers directly (an MPI built GPU-aware); default: stage messages through host memory");
   app.add_flag("--overwrite", overwrite, "replace the files of an earlier run in output.dir (others are kept)");
   std::string restart_path;
   app.add_option("--restart", restart_path,
@@ -186,26 +216,43 @@ int main(int argc, char** argv) {
   std::string memory_source;
   const double available = grainshock::available_host_memory(&memory_source);
   const grainshock::MemoryEstimate need = grainshock::estimate_memory(cfg);
-  const std::string shortfall = grainshock::memory_shortfall(need, available, memory_source);
-  if (!shortfall.empty() && !ignore_memory) return report("error", deck_path + ": mesh: " + shortfall, kExitInputError);
-  // A restart continues the files of its own run.
-  if (const auto earlier = grainshock::run_files_in(cfg.output.dir); !earlier.empty() && !restart) {
-    if (!overwrite)
-      return report("error",
-                    deck_path + ": output.dir: '" + cfg.output.dir + "' holds the output of an earlier run (" +
-                        earlier.front() + (earlier.size() > 1 ? " and " + std::to_string(earlier.size() - 1) + " more" : "") +
-                        "); pass --overwrite to replace it, or make output.dir unique with a template such as "
-                        "output.dir=out/{name}-{timestamp}",
-                    kExitInputError);
-    if (!check_only) grainshock::clear_run_files(cfg.output.dir);
-  }
+  // Rank 0 alone looks at memory and the output directory and tells the
+  // others: free memory changes from one moment to the next, and rank 0 may
+  // already be writing into output.dir while another rank looks.
+  auto refusal = [&]() -> std::string {
+    const std::string shortfall = grainshock::memory_shortfall(need, available, memory_source);
+    if (!shortfall.empty() && !ignore_memory) return deck_path + ": mesh: " + shortfall;
+    // A restart continues the files of its own run.
+    if (const auto earlier = grainshock::run_files_in(cfg.output.dir); !earlier.empty() && !restart) {
+      if (!overwrite)
+        return deck_path + ": output.dir: '" + cfg.output.dir + "' holds the output of an earlier run (" +
+               earlier.front() + (earlier.size() > 1 ? " and " + std::to_string(earlier.size() - 1) + " more" : "") +
+               "); pass --overwrite to replace it, or make output.dir unique with a template such as "
+               "output.dir=out/{name}-{timestamp}";
+      if (!check_only) grainshock::clear_run_files(cfg.output.dir);
+    }
+    return std::string();
+  };
+  const std::string refused =
+      grainshock::Communicator::broadcast(grainshock::Communicator::root() ? refusal() : std::string(), 0);
+  if (!refused.empty()) return report("error", refused, kExitInputError);
   if (check_only) {
-    std::cout << deck.resolved_yaml() << "# memory: " << grainshock::describe_memory(need, available) << "\n";
+    if (grainshock::Communicator::root()) std::cout << deck.resolved_yaml() << "# memory: " << grainshock::describe_memory(need, available) << "\n";
     return 0;
   }
+  grainshock::set_gpu_aware_mpi(gpu_aware_mpi);
   grainshock::install_interrupt_handlers();
   // Past a file-size limit (ulimit -f) writes fail with EFBIG, which the
   // writers report, instead of the process being killed mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
   return start_kokkos_and_run(argc, argv, deck, cfg, ignore_memory, restart ? &checkpoint : nullptr, restart_path);
+}
+
+// Under mpirun every rank runs the same deck on its share of the blocks;
+// without it the run is one rank and MPI is never started.
+int main(int argc, char** argv) {
+  grainshock::Communicator::start(&argc, &argv);
+  const int rc = run_main(argc, argv);
+  grainshock::Communicator::stop();
+  return rc;
 }

@@ -1,13 +1,11 @@
 #include "grainshock/diagnostics/conserved_totals.hpp"
 
-#include "grainshock/mesh/cell_policy.hpp"
+#include "grainshock/mesh/block_reduction.hpp"
 
 namespace grainshock {
 
 std::vector<double> conserved_totals(const FieldView& U, const BlockGrid& g, const BlockGeometry& geom, int ncomp) {
-  std::vector<double> sums(ncomp, 0.0);
-  Kokkos::parallel_reduce("diagnostics::conserved_totals", interior_cells(g), ConservedTotalsKernel{U, geom, ncomp}, sums.data());
-  return sums;
+  return reduce_in_block_order("diagnostics::conserved_totals", g, ConservedTotalsKernel{U, geom, ncomp});
 }
 
 }  // namespace grainshock

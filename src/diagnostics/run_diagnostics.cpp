@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "grainshock/driver/simulation.hpp"
-#include "grainshock/mesh/cell_policy.hpp"
+#include "grainshock/mesh/block_reduction.hpp"
 
 namespace grainshock {
 
@@ -12,9 +12,9 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
   const VariableLayout& v = sim.layout();
   const BlockGrid& g = sim.grid();
   const int n = v.num_conserved() + 3 * v.nbins + 2;
-  std::vector<double> r(n, 0.0);
-  Kokkos::parallel_reduce("diagnostics::mixture_totals", interior_cells(g),
-                          MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, sim.geometry(), v, edge_alpha, shock_alpha, n}, r.data());
+  const std::vector<double> r = reduce_in_block_order(
+      "diagnostics::mixture_totals", g,
+      MixtureDiagnosticsKernel{sim.fields().U, sim.fields().W, sim.geometry(), v, edge_alpha, shock_alpha, n});
   const char* axes[3] = {"x", "y", "z"};
   HistoryRow row;
   double mass = r[v.gas_density()], energy = r[v.gas_energy()], momentum[3] = {0, 0, 0};
@@ -49,10 +49,9 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
   }
   const RunConfig& cfg = sim.config();
   if (v.nbins > 0 && cfg.output.lifting) {
-    std::vector<double> lifted(v.nbins, 0.0);
-    Kokkos::parallel_reduce("diagnostics::lifted_mass", interior_cells(g),
-                            LiftedMassKernel{sim.fields().U, sim.geometry(), v, cfg.output.lifting_layer_top, v.nbins},
-                            lifted.data());
+    const std::vector<double> lifted = reduce_in_block_order(
+        "diagnostics::lifted_mass", g,
+        LiftedMassKernel{sim.fields().U, sim.geometry(), v, cfg.output.lifting_layer_top, v.nbins});
     double rock = 0, marked = 0;
     bool any_marked = false;
     for (int l = 0; l < v.nbins; ++l) {
@@ -71,7 +70,7 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
   }
   if (cfg.refinement.max_level > 0) {
     row.names.insert(row.names.end(), {"mesh.blocks", "mesh.cells", "mesh.finest_level"});
-    row.values.insert(row.values.end(), {static_cast<double>(g.num_blocks()), static_cast<double>(g.interior_cells()),
+    row.values.insert(row.values.end(), {static_cast<double>(sim.mesh().num_global_blocks()), static_cast<double>(sim.mesh().global_cells()),
                                          static_cast<double>(sim.mesh().tree().finest_level())});
   }
   if (!cfg.refinement.criteria.empty()) {

@@ -20,7 +20,7 @@ int zone_level(const BlockGrid& g, const RefinementConfig& refinement, const Blo
 
 std::vector<int> adaptation_flags(const Mesh& mesh, const RefinementConfig& refinement,
                                   const std::vector<BlockIndicators>& per_criterion) {
-  const int nb = mesh.grid().num_blocks(), dim = mesh.grid().dim;
+  const int nb = mesh.num_global_blocks(), dim = mesh.grid().dim;
   std::vector<int> flags(nb, 0);
   for (int b = 0; b < nb; ++b) {
     // The largest indicator of each criterion over the block and what its

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "grainshock/core/error.hpp"
 #include "grainshock/core/progress.hpp"
@@ -21,6 +22,7 @@
 #include "grainshock/io/hdf5_writer.hpp"
 #include "grainshock/io/history_csv.hpp"
 #include "grainshock/io/xdmf_writer.hpp"
+#include "grainshock/parallel/communicator.hpp"
 
 namespace grainshock {
 
@@ -88,15 +90,19 @@ std::string checkpoint_path(const OutputConfig& oc) {
 RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, const RunProgress* resume) {
   const RunConfig& cfg = sim.config();
   const OutputConfig& oc = cfg.output;
-  std::error_code ec;
-  std::filesystem::create_directories(oc.dir, ec);
-  if (ec) throw RunError("cannot create output directory '" + oc.dir + "': " + ec.message());
-  const auto stale = remove_stale_temporaries(oc.dir);
-  if (!stale.empty())
-    std::fprintf(stderr, "grainshock: removed %zu temporary file(s) left in %s by an interrupted run (e.g. %s)\n",
-                 stale.size(), oc.dir.c_str(), stale.front().c_str());
   const std::string base = (std::filesystem::path(oc.dir) / oc.basename).string();
-  echo_deck(base + (resume ? ".restart.deck.yaml" : ".deck.yaml"), deck);
+  // Rank 0 writes every file; the others take part in gathering what it writes.
+  write_on_root([&]() {
+    std::error_code ec;
+    std::filesystem::create_directories(oc.dir, ec);
+    if (ec) throw RunError("cannot create output directory '" + oc.dir + "': " + ec.message());
+    const auto stale = remove_stale_temporaries(oc.dir);
+    if (!stale.empty())
+      std::fprintf(stderr, "grainshock: removed %zu temporary file(s) left in %s by an interrupted run (e.g. %s)\n",
+                   stale.size(), oc.dir.c_str(), stale.front().c_str());
+    echo_deck(base + (resume ? ".restart.deck.yaml" : ".deck.yaml"), deck);
+  });
+  show_progress = show_progress && Communicator::root();
 
   RunMetadata meta{deck.resolved_yaml(), version()};
   XdmfIndex xdmf(base + ".xdmf", resume ? resume->xdmf_entries : std::vector<std::string>{});
@@ -104,10 +110,17 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
   const HistoryRow initial = history_row(sim, oc.edge_alpha, oc.shock_alpha);  // its names are the columns
   const std::vector<std::string>& columns = initial.names;
   const std::string history_path = (std::filesystem::path(oc.dir) / "history.csv").string();
-  HistoryCsv history = resume ? HistoryCsv(history_path, resume->history_bytes) : HistoryCsv(history_path, columns);
-  if (resume) remove_snapshots_from(oc.dir, oc.basename, resume->outputs);
-  write_file_durably((std::filesystem::path(oc.dir) / "history.columns.csv").string(),
-                     history_column_table(columns, measured_dimensions(cfg.grid)), "history column table");
+  std::unique_ptr<HistoryCsv> history;
+  write_on_root([&]() {
+    history = resume ? std::make_unique<HistoryCsv>(history_path, resume->history_bytes)
+                     : std::make_unique<HistoryCsv>(history_path, columns);
+    if (resume) remove_snapshots_from(oc.dir, oc.basename, resume->outputs);
+    write_file_durably((std::filesystem::path(oc.dir) / "history.columns.csv").string(),
+                       history_column_table(columns, measured_dimensions(cfg.grid)), "history column table");
+  });
+  auto append_history = [&](double dt, const std::vector<double>& values) {
+    write_on_root([&]() { history->append(sim.step(), sim.time(), dt, values); });
+  };
   RunSummary summary;
   summary.output_dir = oc.dir;
   summary.outputs = resume ? resume->outputs : 0;
@@ -118,6 +131,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     sim.require_admissible();
     const Snapshot snap = take_snapshot(sim);
     const std::string name = snapshot_name(oc.basename, summary.outputs);
+    write_on_root([&]() {
     write_hdf5_snapshot((std::filesystem::path(oc.dir) / name).string(), snap, meta);
     if (oc.lifting) {
       LiftingSettings ls;
@@ -130,6 +144,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
                          "lifting-height table");
     }
     xdmf.add(name, snap);
+    });
     last_written = name;
     ++summary.outputs;
   };
@@ -145,14 +160,14 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     p.next_output = next_output;
     p.last_output_time = last_output_time;
     p.last_history_step = last_history_step;
-    p.history_bytes = history.bytes();
+    p.history_bytes = history ? history->bytes() : 0;
     p.xdmf_entries = xdmf.entries();
     write_checkpoint(checkpoint_file, sim, deck.resolved_yaml(), p);
     summary.checkpoint = checkpoint_file;
   };
   auto restart_hint = [&]() { return "; continue with: grainshock --restart " + checkpoint_file; };
   auto stop_if_interrupted = [&]() {
-    if (const int s = pending_interrupt()) {
+    if (const int s = static_cast<int>(Communicator::max(static_cast<double>(pending_interrupt())))) {
       write_checkpoint_now();
       // The last snapshot is not part of the checkpoint's progress: a
       // continued run replaces it with what an uninterrupted one writes.
@@ -180,7 +195,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
   double cell_updates = 0;
   if (!resume) {
     write_output();
-    history.append(sim.step(), sim.time(), 0.0, initial.values);
+    append_history(0.0, initial.values);
   }
   const long first_step = sim.step();
   StallDetector stall;
@@ -193,7 +208,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     const double target = std::min(next_output, cfg.t_end);
     const double t0 = sim.time();
     const bool reaches_target = t0 + planned * (1 + kTargetSnap) >= target;
-    cell_updates += static_cast<double>(sim.grid().interior_cells());
+    cell_updates += static_cast<double>(sim.mesh().global_cells());
     dt = sim.advance_with_retry(reaches_target ? target - t0 : planned);
     // A retried step is shorter and no longer ends on the target.
     if (reaches_target && dt == target - t0) sim.set_time(target, sim.step());
@@ -201,7 +216,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     sim.regrid_if_due();
     const std::string stalled = stall.observe(t0, sim.time(), dt, cfg.t_end);
     if (sim.step() % oc.history_every == 0 || !stalled.empty()) {
-      history.append(sim.step(), sim.time(), dt, record());
+      append_history(dt, record());
       last_history_step = sim.step();
     }
     if (!stalled.empty()) {
@@ -219,7 +234,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     const auto now = std::chrono::steady_clock::now();
     slowest_step = std::max(slowest_step, std::chrono::duration<double>(now - step_start).count());
     if (cfg.wall_time > 0 && sim.time() < cfg.t_end &&
-        std::chrono::duration<double>(now - start).count() + 2 * slowest_step >= cfg.wall_time) {
+        Communicator::any(std::chrono::duration<double>(now - start).count() + 2 * slowest_step >= cfg.wall_time)) {
       write_checkpoint_now();
       summary.stopped_at_wall_time = true;
       break;
@@ -239,7 +254,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     // later t_end); it is taken before the closing history row, which a run
     // going on past this time would not have written.
     if (oc.checkpoint_dt > 0 || oc.checkpoint_every > 0) write_checkpoint_now();
-    if (last_history_step != sim.step()) history.append(sim.step(), sim.time(), dt, record());
+    if (last_history_step != sim.step()) append_history(dt, record());
   }
   if (show_progress) progress.finish(sim.step(), sim.time(), dt, cell_updates);
 

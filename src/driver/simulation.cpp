@@ -17,6 +17,7 @@
 #include "grainshock/numerics/cfl.hpp"
 #include "grainshock/numerics/flux_divergence.hpp"
 #include "grainshock/numerics/runge_kutta.hpp"
+#include "grainshock/parallel/communicator.hpp"
 #include "grainshock/physics/coupling/bin_hoop_pressure.hpp"
 #include "grainshock/physics/coupling/gravity_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
@@ -131,9 +132,11 @@ std::vector<int> Simulation::adaptation_flags() {
       k.comps[k.ncomps++] = layout_.prim_alpha(std::stoi(c.field.substr(3)) - 1);  // binN.alpha
     Kokkos::parallel_for("mesh::block_indicators", Kokkos::RangePolicy<>(0, nb), k);
     auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);
-    BlockIndicators v(nb);
-    for (int b = 0; b < nb; ++b)
-      for (int o = 0; o < 27; ++o) v[b][o] = h(b, o);
+    // Every rank decides on the whole tree, from every rank's indicators.
+    const std::vector<double> all = Communicator::all_gather(std::vector<double>(h.data(), h.data() + 27 * nb));
+    BlockIndicators v(mesh_.num_global_blocks());
+    for (size_t b = 0; b < v.size(); ++b)
+      for (int o = 0; o < 27; ++o) v[b][o] = all[27 * b + o];
     per_criterion.push_back(std::move(v));
   }
   return grainshock::adaptation_flags(mesh_, r, per_criterion);
@@ -149,7 +152,9 @@ bool Simulation::adapt_mesh(const std::vector<int>& flags) {
   long fallback = 0;
   const ConservedStateAdmissible admissible{layout_, config_.eos, config_.granular.bins,
                                             config_.granular.alpha_max_single};
-  FieldView U = transfer_field(fields_.U, mesh_, plan, admissible, fallback);
+  const LocalRegrid local = gather_regrid_sources(fields_.U, before, mesh_, plan);
+  FieldView U = transfer_field(local.sources, mesh_, local.plan, admissible, fallback);
+  fallback = Communicator::sum(static_cast<long long>(fallback));
   fields_.allocate(mesh_.grid(), layout_, config_.integrator == Integrator::Rk4);
   fields_.U = U;
   backup_ = FieldView();
@@ -206,9 +211,12 @@ double Simulation::max_signal_rate() {
   Kokkos::parallel_reduce("numerics::max_signal_rate", interior_cells(mesh_.grid()),
                           MaxSignalRate{fields_.W, fields_.C, layout_, mesh_.geometry(), config_.eos, model_.dense},
                           Kokkos::Max<double>(rate));
-  signal_rate_ = rate;
+  // A NaN rate has no place in a maximum over ranks (MPI_MAX leaves it
+  // undefined, and ranks could then disagree): it is non-physical.
+  if (!(rate < kNonPhysicalRate)) rate = kNonPhysicalRate;
+  signal_rate_ = Communicator::max(rate);
   rate_current_ = true;
-  return rate;
+  return signal_rate_;
 }
 
 double Simulation::stable_dt() {
@@ -222,8 +230,19 @@ void Simulation::require_admissible() {
   if (!(max_signal_rate() < kNonPhysicalRate)) throw RunError(describe_nonphysical_cell());
 }
 
-// Only on failure: finds the first offending cell on the host and names it.
+// Only on failure, on every rank: the lowest rank with an offending cell
+// names its first one.
 std::string Simulation::describe_nonphysical_cell() const {
+  const std::string here = first_nonphysical_cell();
+  const int from = Communicator::first_rank_where(!here.empty());
+  if (from < 0)
+    return "non-physical state at step " + std::to_string(step_) + ", t = " + std::to_string(time_) +
+           " s (a signal speed overflows)";
+  return Communicator::broadcast(here, from);
+}
+
+// This rank's first offending cell, on the host; empty if none.
+std::string Simulation::first_nonphysical_cell() const {
   const auto W = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.W);
   const auto C = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.C);
   const BlockGrid& g = mesh_.grid();
@@ -237,7 +256,7 @@ std::string Simulation::describe_nonphysical_cell() const {
           int bin;
           const Violation why = first_violation(W, C, v, b, k, j, i, bin);
           if (why == Violation::None) continue;
-          const BlockBox& box = mesh_.boxes()[b];
+          const BlockBox& box = mesh_.stored_box(b);
           msg << " in the cell at (";
           for (int d = 0; d < g.dim; ++d) msg << (d ? ", " : "") << box.center(d, d == 0 ? i : d == 1 ? j : k, g.ghosts(d));
           msg << ") m: " << (bin >= 0 ? "bin" + std::to_string(bin + 1) + " " : std::string()) << describe(why)
@@ -249,8 +268,7 @@ std::string Simulation::describe_nonphysical_cell() const {
           msg << " (try a smaller numerics.cfl)";
           return msg.str();
         }
-  msg << " (a signal speed overflows)";
-  return msg.str();
+  return std::string();
 }
 
 template <int DIR>
@@ -333,7 +351,7 @@ void Simulation::advance(double dt) {
       double clipped = 0;
       Kokkos::parallel_reduce("granular::clip_negative_mass", interior,
                               ClipNegativeBinMass{fields_.U, layout_, mesh_.geometry()}, clipped);
-      clipped_mass_ += kept * clipped;
+      clipped_mass_ += kept * Communicator::sum(clipped);
     }
   };
   if (granular()) apply_sources(0.5 * dt, true);
@@ -404,20 +422,24 @@ double Simulation::advance_with_retry(double dt) {
 }
 
 std::vector<double> Simulation::totals() const {
-  return conserved_totals(fields_.U, mesh_.grid(), mesh_.geometry(), layout_.num_conserved());
+  std::vector<double> t = conserved_totals(fields_.U, mesh_.grid(), mesh_.geometry(), layout_.num_conserved());
+  Communicator::sum(t.data(), static_cast<int>(t.size()));
+  return t;
 }
 
 std::vector<double> Simulation::conserved_copy() const {
   const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields_.U);
-  return std::vector<double>(host.data(), host.data() + host.size());
+  const size_t per_block = host.size() / host.extent(0);
+  return std::vector<double>(host.data(), host.data() + per_block * mesh_.grid().num_blocks());
 }
 
 void Simulation::restore(const std::vector<double>& U, double time, long step, double clipped_mass,
                          long retried_steps, long regrid_fallback_cells) {
   auto host = Kokkos::create_mirror_view(fields_.U);
-  if (U.size() != host.size())
+  const size_t own = host.size() / host.extent(0) * mesh_.grid().num_blocks();
+  if (U.size() != own)
     throw std::invalid_argument("state of " + std::to_string(U.size()) + " values for fields of " +
-                                std::to_string(host.size()));
+                                std::to_string(own));
   std::copy(U.begin(), U.end(), host.data());
   Kokkos::deep_copy(fields_.U, host);
   time_ = time;

@@ -7,6 +7,7 @@
 #include "grainshock/core/error.hpp"
 #include "grainshock/core/version.hpp"
 #include "grainshock/io/durable_file.hpp"
+#include "grainshock/parallel/communicator.hpp"
 #include "hdf5_util.hpp"
 
 namespace grainshock {
@@ -51,12 +52,15 @@ void block_locations(const Mesh& mesh, std::vector<int>& level, std::vector<std:
 
 void write_checkpoint(const std::string& path, Simulation& sim, const std::string& deck_yaml,
                       const RunProgress& progress) {
-  const std::vector<double> U = sim.conserved_copy();
+  // Rank 0 gathers every rank's blocks (global slot order) and writes the file.
+  const std::vector<double> U = Communicator::gather_to_root(sim.conserved_copy());
   const auto& Uv = sim.fields().U;
-  const std::vector<hsize_t> dims = {Uv.extent(0), Uv.extent(1), Uv.extent(2), Uv.extent(3), Uv.extent(4)};
+  const std::vector<hsize_t> dims = {static_cast<hsize_t>(sim.mesh().num_global_blocks()), Uv.extent(1), Uv.extent(2),
+                                     Uv.extent(3), Uv.extent(4)};
   std::vector<int> level;
   std::vector<std::int64_t> loc;
   block_locations(sim.mesh(), level, loc);
+  write_on_root([&]() {
   const std::vector<char> image = file_image(path, U.size() * sizeof(double), [&](hid_t file) {
     write_string_attribute(file, "format", kFormat, path);
     write_string_attribute(file, "version", version(), path);
@@ -90,6 +94,7 @@ void write_checkpoint(const std::string& path, Simulation& sim, const std::strin
                   path);
   });
   write_file_durably(path, image.data(), image.size(), "checkpoint");
+  });
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -159,7 +164,8 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& c, const std::string&
     sim.set_tree(tree);
   }
   const auto& U = sim.fields().U;
-  const std::array<std::int64_t, 5> run = {static_cast<std::int64_t>(U.extent(0)), static_cast<std::int64_t>(U.extent(1)),
+  const std::array<std::int64_t, 5> run = {static_cast<std::int64_t>(sim.mesh().num_global_blocks()),
+                                           static_cast<std::int64_t>(U.extent(1)),
                                            static_cast<std::int64_t>(U.extent(2)), static_cast<std::int64_t>(U.extent(3)),
                                            static_cast<std::int64_t>(U.extent(4))};
   std::vector<int> level;
@@ -177,7 +183,11 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& c, const std::string&
                          std::to_string(run[1]) + " on " + std::to_string(run[4]) + "x" + std::to_string(run[3]) +
                          "x" + std::to_string(run[2]) +
                          ": a restart cannot change the mesh or the bins (drop those overrides)");
-  sim.restore(c.U, c.time, c.step, c.clipped_mass, c.retried_steps, c.regrid_fallback_cells);
+  // This rank's blocks of the checkpoint's (global slot order).
+  const size_t per_block = c.U.size() / static_cast<size_t>(c.extents[0]);
+  const auto own = c.U.begin() + static_cast<std::ptrdiff_t>(per_block * sim.mesh().first_block());
+  const std::vector<double> mine(own, own + static_cast<std::ptrdiff_t>(per_block * sim.grid().num_blocks()));
+  sim.restore(mine, c.time, c.step, c.clipped_mass, c.retried_steps, c.regrid_fallback_cells);
 }
 
 }  // namespace grainshock

@@ -1,5 +1,7 @@
 #include "grainshock/io/snapshot.hpp"
 
+#include "grainshock/parallel/communicator.hpp"
+
 namespace grainshock {
 
 std::vector<std::string> snapshot_field_names(const VariableLayout& v) {
@@ -30,7 +32,6 @@ Snapshot take_snapshot(Simulation& sim) {
   s.time = sim.time();
   s.step = sim.step();
   s.grid = g;
-  s.boxes = sim.mesh().boxes();
   s.names = snapshot_field_names(v);
   s.bins = sim.config().granular.bins;
   s.bin_names = sim.config().granular.names;
@@ -64,6 +65,11 @@ Snapshot take_snapshot(Simulation& sim) {
           }
           if (granular) s.values[f++][o] = alpha_total;
         }
+  // Rank 0 gathers every rank's blocks, in global slot order.
+  for (auto& field : s.values) field = Communicator::gather_to_root(field);
+  s.grid.nblocks = sim.mesh().num_global_blocks();
+  s.grid.nhalo = 0;
+  if (Communicator::root()) s.boxes = sim.mesh().boxes();
   return s;
 }
 

@@ -1,5 +1,7 @@
 #include "grainshock/problems/initial_conditions.hpp"
 
+#include "grainshock/mesh/block_reduction.hpp"
+
 #include <string>
 
 #include "grainshock/core/error.hpp"
@@ -14,8 +16,7 @@ void paint_initial_state(const FieldView& U, const BlockGrid& g, const BlockGeom
   for (size_t r = 0; r < ic.regions.size(); ++r) {
     host(r) = ic.regions[r];
     if (!host(r).deposit) continue;
-    double volume = 0;
-    Kokkos::parallel_reduce("problems::charge_volume", interior_cells(g), PaintedVolume{geom, host(r), g.dim}, volume);
+    const double volume = sum_in_block_order("problems::charge_volume", g, PaintedVolume{geom, host(r), g.dim});
     if (!(volume > 0))
       throw RunError("initial.regions: the charge of " + std::to_string(host(r).energy) +
                      " J covers no cell centre of the mesh (it is smaller than one cell or outside the "

@@ -11,7 +11,7 @@ std::vector<std::string> VariableLayout::conserved_names() const {
 }
 
 FieldView make_field(const char* label, const BlockGrid& g, int ncomp) {
-  return FieldView(std::string(label), g.num_blocks(), ncomp, g.extent(2), g.extent(1), g.extent(0));
+  return FieldView(std::string(label), g.num_stored(), ncomp, g.extent(2), g.extent(1), g.extent(0));
 }
 
 void SolutionFields::allocate(const BlockGrid& grid, const VariableLayout& layout, bool need_accumulator) {

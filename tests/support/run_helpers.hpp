@@ -43,7 +43,7 @@ void paint_state(Simulation& sim, StateAt state_at) {
   auto U = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.fields().U);
   double u[kMaxConserved];
   for (int b = 0; b < g.num_blocks(); ++b) {
-    const BlockBox& box = sim.mesh().boxes()[b];
+    const BlockBox& box = sim.mesh().stored_box(b);
     for (int k = 0; k < g.extent(2); ++k)
       for (int j = 0; j < g.extent(1); ++j)
         for (int i = 0; i < g.extent(0); ++i) {

@@ -1,5 +1,6 @@
 #pragma once
-// Volume integrals of every conserved component over the interior cells.
+// Volume integrals of every conserved component over the interior cells
+// of the whole mesh (all ranks; the same bits on any rank count).
 #include <Kokkos_Core.hpp>
 #include <vector>
 

@@ -38,7 +38,7 @@ class Simulation {
   void set_time(double t, long step) { time_ = t; step_ = step; }
 
   const RunConfig& config() const { return config_; }
-  // The blocks' shape; num_blocks() is the number of blocks on the mesh.
+  // The blocks' shape; num_blocks() is the number of this rank's blocks.
   const BlockGrid& grid() const { return mesh_.grid(); }
   const Mesh& mesh() const { return mesh_; }
   // Corners, cell sizes, volumes and face areas of every block (mesh/geometry.hpp).
@@ -71,7 +71,7 @@ class Simulation {
   // Rebuilds the mesh as `tree` (a restart) and sizes the fields for it.
   void set_tree(const BlockTree& tree);
 
-  // A host copy of U (block, component, k, j, i), ghosts included.
+  // A host copy of this rank's blocks of U (block, component, k, j, i), ghosts included.
   std::vector<double> conserved_copy() const;
   // Continues from a saved state: U as conserved_copy() gave it, the time,
   // the step and the run's counters. Throws std::invalid_argument on a size
@@ -87,6 +87,7 @@ class Simulation {
   void compute_rhs();
   void apply_sources(double dt, bool before_transport);
   std::string describe_nonphysical_cell() const;
+  std::string first_nonphysical_cell() const;
   void paint_initial_state_on_mesh();
   // Refines the initial state where the criteria ask, repainting it on each new mesh.
   void adapt_initial_mesh();

@@ -21,7 +21,9 @@ struct Snapshot {
 
 // Names of the output fields of a layout, in file order.
 std::vector<std::string> snapshot_field_names(const VariableLayout& layout);
-// Primitive output fields of the current state (gas.rho, gas.u[, v, w], gas.p, gas.T).
+// Primitive output fields of the current state (gas.rho, gas.u[, v, w],
+// gas.p, gas.T, ...) of the whole mesh, on rank 0 (every rank calls it; the
+// others get only the time and names).
 Snapshot take_snapshot(Simulation& sim);
 
 }  // namespace grainshock

@@ -21,7 +21,8 @@ struct BlockGrid {
   int ng = 2;                      // ghost layers in active dimensions
   int cells[3] = {1, 1, 1};        // interior cells per block
   int blocks[3] = {1, 1, 1};       // root blocks per dimension (level 0)
-  int nblocks = 1;                 // block slots held (the mesh's leaves)
+  int nblocks = 1;                 // blocks this rank updates (on one rank: the mesh's leaves)
+  int nhalo = 0;                   // after them, halo copies of other ranks' blocks (mesh/mesh.hpp)
   double lower[3] = {0, 0, 0};     // domain corner
   double upper[3] = {1, 1, 1};
   double dx[3] = {1, 1, 1};        // cell size on level 0 (the domain extent in inactive dimensions)
@@ -30,6 +31,8 @@ struct BlockGrid {
   // Extent of a block including ghosts.
   KOKKOS_INLINE_FUNCTION int extent(int d) const { return cells[d] + 2 * ghosts(d); }
   KOKKOS_INLINE_FUNCTION int num_blocks() const { return nblocks; }
+  // Block slots a field holds: own blocks and halo copies.
+  KOKKOS_INLINE_FUNCTION int num_stored() const { return nblocks + nhalo; }
   // Cells along d of the whole domain on level 0.
   KOKKOS_INLINE_FUNCTION int total_cells(int d) const { return cells[d] * blocks[d]; }
   long long interior_cells() const {

@@ -39,8 +39,10 @@ struct TakeFineFaceFlux {
   }
 };
 
-// Replaces the coarse side of every coarse-fine face normal to dir in F.
+// Replaces the coarse side of every coarse-fine face normal to dir in F,
+// after the fine faces of other ranks' blocks have come in.
 inline void take_fine_face_flux(const FieldView& F, const Mesh& mesh, int dir, const char* label) {
+  exchange(mesh.exchange().fine_faces[dir], F, kTagFineFaces + dir);
   const int n = mesh.num_coarse_fine_faces(dir);
   if (n == 0) return;
   Kokkos::parallel_for(label, Kokkos::RangePolicy<>(0, n),

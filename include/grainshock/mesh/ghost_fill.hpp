@@ -186,14 +186,19 @@ struct FillGhostCells {
   }
 };
 
-// Fills every ghost cell of U on `mesh` (both passes).
+// Fills every ghost cell of this rank's blocks of U on `mesh` (both passes),
+// first bringing the halo copies of other ranks' blocks up to date
+// (mesh/block_exchange.hpp): their interiors before the first pass, the
+// coarse ones' ghosts after it.
 template <class Admissible>
 void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules, const Admissible& admissible) {
   const BlockGrid& g = mesh.grid();
+  exchange(mesh.exchange().interiors, U, kTagInteriors);
   FillGhostCells<Admissible> fill{U, g, mesh.boundary(), rules, mesh.geometry(), mesh.neighbors(),
                                   static_cast<int>(U.extent(1)), false, admissible};
   Kokkos::parallel_for("mesh::fill_ghost_cells", all_cells(g), fill);
   if (!mesh.multilevel()) return;
+  exchange(mesh.exchange().coarse_blocks, U, kTagCoarseBlocks);
   fill.prolong_pass = true;
   Kokkos::parallel_for("mesh::prolong_ghost_cells", all_cells(g), fill);
 }

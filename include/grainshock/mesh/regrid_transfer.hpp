@@ -32,8 +32,20 @@ struct RegridPlan {
   bool changed() const { return !refined.empty() || !coarsened.empty(); }
 };
 
-// Where each block of `now` comes from in `before` (Mesh::adapt's origins).
+// Where each block of `now` comes from in `before` (Mesh::adapt's origins),
+// in global slots, for every block of the tree.
 RegridPlan make_regrid_plan(const Mesh& before, const Mesh& now, const std::vector<BlockTree::Origin>& origins);
+
+// This rank's share of a plan: the old blocks its new blocks come from,
+// moved here from the ranks that held them (whole, ghosts included), and
+// the plan's entries for its new blocks in the indices of `sources` (old
+// own blocks first, then the ones received) and of its new blocks. On one
+// rank: `from` and the plan as they are.
+struct LocalRegrid {
+  FieldView sources;
+  RegridPlan plan;
+};
+LocalRegrid gather_regrid_sources(const FieldView& from, const Mesh& before, const Mesh& now, const RegridPlan& plan);
 
 // The field on the new mesh; `fallback_cells` counts the coarse cells whose
 // children took the coarse value because a prolonged child was not admissible.

@@ -1,0 +1,168 @@
+#include "grainshock/mesh/block_exchange.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace grainshock {
+
+namespace {
+
+using Buffer = Kokkos::View<double*>;
+
+// Buffer index of component c of cell (k, j, i) of box e: the box's cells
+// per component, components outermost, i fastest.
+KOKKOS_INLINE_FUNCTION long long buffer_index(const ExchangeBox& e, int ncomp, int c, int k, int j, int i) {
+  const long long ni = e.hi[0] - e.lo[0], nj = e.hi[1] - e.lo[1], nk = e.hi[2] - e.lo[2];
+  return e.offset * ncomp + ((c * nk + (k - e.lo[2])) * nj + (j - e.lo[1])) * ni + (i - e.lo[0]);
+}
+
+// Box cells of each item into (pack) or out of (unpack) the buffer;
+// (n, kk, jj, ii) runs over the largest box, cells outside item n's box skip.
+template <bool PACK>
+struct CopyBoxes {
+  FieldView F;
+  Kokkos::View<const ExchangeBox*> boxes;
+  Buffer buf;
+  int ncomp;
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, const int kk, const int jj, const int ii) const {
+    const ExchangeBox e = boxes(n);
+    const int i = e.lo[0] + ii, j = e.lo[1] + jj, k = e.lo[2] + kk;
+    if (i >= e.hi[0] || j >= e.hi[1] || k >= e.hi[2]) return;
+    for (int c = 0; c < ncomp; ++c) {
+      const long long at = buffer_index(e, ncomp, c, k, j, i);
+      if (PACK)
+        buf(at) = F(e.block, c, k, j, i);
+      else
+        F(e.block, c, k, j, i) = buf(at);
+    }
+  }
+};
+
+template <bool PACK>
+void copy_boxes(const Kokkos::View<ExchangeBox*>& boxes, const int extent[3], const FieldView& F, const Buffer& buf) {
+  const int n = static_cast<int>(boxes.extent(0));
+  if (n == 0) return;
+  Kokkos::parallel_for(PACK ? "mesh::exchange_pack" : "mesh::exchange_unpack",
+                       Kokkos::MDRangePolicy<Kokkos::Rank<4>>({0, 0, 0, 0}, {n, extent[2], extent[1], extent[0]}),
+                       CopyBoxes<PACK>{F, boxes, buf, static_cast<int>(F.extent(1))});
+}
+
+void check(int rc, const char* what) {
+  if (rc == MPI_SUCCESS) return;
+  char text[MPI_MAX_ERROR_STRING];
+  int len = 0;
+  MPI_Error_string(rc, text, &len);
+  throw std::runtime_error(std::string("MPI ") + what + " failed: " + std::string(text, len));
+}
+
+ExchangeStatistics g_stats;
+bool g_gpu_aware = false;
+
+}  // namespace
+
+const ExchangeStatistics& exchange_statistics() { return g_stats; }
+void set_gpu_aware_mpi(bool on) { g_gpu_aware = on; }
+
+void exchange(const ExchangeRound& round, const FieldView& from, const FieldView& into, int tag) {
+  if (round.empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  const long long nc = static_cast<long long>(from.extent(1));
+  Buffer send("mesh::exchange_send", round.send_first.back() * nc);
+  Buffer recv("mesh::exchange_recv", round.recv_first.back() * nc);
+  copy_boxes<true>(round.send, round.send_extent, from, send);
+  Kokkos::fence();
+  // Host buffers for the messages (the same memory on host builds), or
+  // the device buffers themselves where MPI reads device memory.
+  using Unmanaged = Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
+  Kokkos::View<double*, Kokkos::HostSpace> send_staging, recv_staging;
+  if (!g_gpu_aware) {
+    send_staging = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), send);
+    recv_staging = Kokkos::create_mirror_view(Kokkos::HostSpace(), recv);
+  }
+  auto send_host = g_gpu_aware ? Unmanaged(send.data(), send.size()) : Unmanaged(send_staging);
+  auto recv_host = g_gpu_aware ? Unmanaged(recv.data(), recv.size()) : Unmanaged(recv_staging);
+  const int np = static_cast<int>(round.peers.size());
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * np);
+  for (int p = 0; p < np; ++p) {
+    const long long n = (round.recv_first[p + 1] - round.recv_first[p]) * nc;
+    if (n == 0) continue;
+    requests.emplace_back();
+    check(MPI_Irecv(recv_host.data() + round.recv_first[p] * nc, static_cast<int>(n), MPI_DOUBLE, round.peers[p], tag,
+                    MPI_COMM_WORLD, &requests.back()),
+          "Irecv");
+  }
+  for (int p = 0; p < np; ++p) {
+    const long long n = (round.send_first[p + 1] - round.send_first[p]) * nc;
+    if (n == 0) continue;
+    requests.emplace_back();
+    check(MPI_Isend(send_host.data() + round.send_first[p] * nc, static_cast<int>(n), MPI_DOUBLE, round.peers[p], tag,
+                    MPI_COMM_WORLD, &requests.back()),
+          "Isend");
+  }
+  check(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
+  if (!g_gpu_aware) Kokkos::deep_copy(recv, recv_staging);
+  copy_boxes<false>(round.recv, round.recv_extent, into, recv);
+  Kokkos::fence();
+  g_stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  g_stats.bytes_sent += round.send_first.back() * nc * static_cast<long long>(sizeof(double));
+  g_stats.messages += static_cast<long long>(requests.size()) / 2;
+}
+
+void exchange(const ExchangeRound& round, const FieldView& F, int tag) { exchange(round, F, F, tag); }
+
+ExchangeRound make_round(const std::vector<int>& peers, const std::vector<std::vector<ExchangeBox>>& send,
+                         const std::vector<std::vector<ExchangeBox>>& recv) {
+  ExchangeRound r;
+  auto build = [](const std::vector<std::vector<ExchangeBox>>& lists, std::vector<long long>& first, int extent[3],
+                  const char* label) {
+    std::vector<ExchangeBox> boxes;
+    first.assign(1, 0);
+    for (const auto& list : lists) {
+      long long at = first.back();
+      for (ExchangeBox e : list) {
+        e.offset = at;
+        long long cells = 1;
+        for (int d = 0; d < 3; ++d) {
+          cells *= e.hi[d] - e.lo[d];
+          extent[d] = std::max(extent[d], e.hi[d] - e.lo[d]);
+        }
+        at += cells;
+        boxes.push_back(e);
+      }
+      first.push_back(at);
+    }
+    Kokkos::View<ExchangeBox*> d(std::string(label), boxes.size());
+    auto h = Kokkos::create_mirror_view(d);
+    for (size_t n = 0; n < boxes.size(); ++n) h(n) = boxes[n];
+    Kokkos::deep_copy(d, h);
+    return d;
+  };
+  r.send = build(send, r.send_first, r.send_extent, "mesh::exchange_send_boxes");
+  r.recv = build(recv, r.recv_first, r.recv_extent, "mesh::exchange_recv_boxes");
+  r.peers = peers;
+  if (r.send_first.back() == 0 && r.recv_first.back() == 0) r.peers.clear();
+  return r;
+}
+
+ExchangeRound whole_block_round(const std::vector<int>& peers, const std::vector<std::vector<int>>& send,
+                                const std::vector<std::vector<int>>& recv, const int extent[3]) {
+  auto boxes = [&](const std::vector<std::vector<int>>& lists) {
+    std::vector<std::vector<ExchangeBox>> out(lists.size());
+    for (size_t p = 0; p < lists.size(); ++p)
+      for (int b : lists[p]) {
+        ExchangeBox e;
+        e.block = b;
+        for (int d = 0; d < 3; ++d) e.lo[d] = 0, e.hi[d] = extent[d];
+        out[p].push_back(e);
+      }
+    return out;
+  };
+  return make_round(peers, boxes(send), boxes(recv));
+}
+
+}  // namespace grainshock
