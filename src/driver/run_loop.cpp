@@ -131,8 +131,11 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
     sim.require_admissible();
     const Snapshot snap = take_snapshot(sim);
     const std::string name = snapshot_name(oc.basename, summary.outputs);
-    write_on_root([&]() {
+    // Every rank writes its blocks (parallel HDF5 with several ranks).
     write_hdf5_snapshot((std::filesystem::path(oc.dir) / name).string(), snap, meta);
+    // The lifting table reads the whole mesh: rank 0 gathers it.
+    const Snapshot whole = oc.lifting ? gather_snapshot(snap) : Snapshot();
+    write_on_root([&]() {
     if (oc.lifting) {
       LiftingSettings ls;
       ls.layer_top = oc.lifting_layer_top;
@@ -140,7 +143,7 @@ RunSummary run_to_end(Simulation& sim, const Deck& deck, bool show_progress, con
       ls.ambient_pressure = cfg.initial.background.gas.p;
       ls.shock_fraction = oc.lifting_shock_fraction;
       write_file_durably((std::filesystem::path(oc.dir) / lifting_name(oc.basename, summary.outputs)).string(),
-                         lifting_csv_header(cfg.granular.names) + lifting_csv_rows(lifting_profile(snap, ls)),
+                         lifting_csv_header(cfg.granular.names) + lifting_csv_rows(lifting_profile(whole, ls)),
                          "lifting-height table");
     }
     xdmf.add(name, snap);

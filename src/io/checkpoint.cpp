@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "grainshock/core/error.hpp"
@@ -52,16 +53,23 @@ void block_locations(const Mesh& mesh, std::vector<int>& level, std::vector<std:
 
 void write_checkpoint(const std::string& path, Simulation& sim, const std::string& deck_yaml,
                       const RunProgress& progress) {
-  // Rank 0 gathers every rank's blocks (global slot order) and writes the file.
-  const std::vector<double> U = Communicator::gather_to_root(sim.conserved_copy());
+  // Every rank writes its blocks (rows of /state/U in global slot order).
+  const std::vector<double> U = sim.conserved_copy();
   const auto& Uv = sim.fields().U;
-  const std::vector<hsize_t> dims = {static_cast<hsize_t>(sim.mesh().num_global_blocks()), Uv.extent(1), Uv.extent(2),
-                                     Uv.extent(3), Uv.extent(4)};
+  const hsize_t total = static_cast<hsize_t>(sim.mesh().num_global_blocks());
+  const std::vector<hsize_t> dims = {total, Uv.extent(1), Uv.extent(2), Uv.extent(3), Uv.extent(4)};
+  const bool parallel = Communicator::parallel();
+  const RowSlab slab = parallel ? RowSlab{total, static_cast<hsize_t>(sim.mesh().first_block()),
+                                          static_cast<hsize_t>(sim.grid().num_blocks()), true}
+                                : RowSlab::all(total);
+  // The loop's progress lives on rank 0 (it writes history and XDMF); every
+  // rank writes the same attributes into a shared file.
+  const std::string xdmf_entries = Communicator::broadcast(join_entries(progress.xdmf_entries), 0);
+  const std::int64_t history_bytes = std::stoll(Communicator::broadcast(std::to_string(progress.history_bytes), 0));
   std::vector<int> level;
   std::vector<std::int64_t> loc;
   block_locations(sim.mesh(), level, loc);
-  write_on_root([&]() {
-  const std::vector<char> image = file_image(path, U.size() * sizeof(double), [&](hid_t file) {
+  auto fill = [&](hid_t file) {
     write_string_attribute(file, "format", kFormat, path);
     write_string_attribute(file, "version", version(), path);
     const double time = sim.time(), clipped = sim.clipped_mass();
@@ -72,8 +80,7 @@ void write_checkpoint(const std::string& path, Simulation& sim, const std::strin
     write_attribute(file, "retried_steps", H5T_STD_I64LE, H5T_NATIVE_INT64, &retried, 1, path);
     const std::int64_t fallback = sim.regrid_fallback_cells();
     write_attribute(file, "regrid_fallback_cells", H5T_STD_I64LE, H5T_NATIVE_INT64, &fallback, 1, path);
-    const std::int64_t outputs = progress.outputs, last_history = progress.last_history_step,
-                       history_bytes = progress.history_bytes;
+    const std::int64_t outputs = progress.outputs, last_history = progress.last_history_step;
     write_attribute(file, "outputs", H5T_STD_I64LE, H5T_NATIVE_INT64, &outputs, 1, path);
     write_attribute(file, "next_output", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &progress.next_output, 1, path);
     write_attribute(file, "last_output_time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &progress.last_output_time, 1,
@@ -81,7 +88,7 @@ void write_checkpoint(const std::string& path, Simulation& sim, const std::strin
     write_attribute(file, "last_history_step", H5T_STD_I64LE, H5T_NATIVE_INT64, &last_history, 1, path);
     write_attribute(file, "history_bytes", H5T_STD_I64LE, H5T_NATIVE_INT64, &history_bytes, 1, path);
     write_string_dataset(file, "deck", deck_yaml, {"", "the resolved deck of the run (YAML)"}, path);
-    write_string_dataset(file, "xdmf", join_entries(progress.xdmf_entries),
+    write_string_dataset(file, "xdmf", xdmf_entries,
                          {"", "XDMF index entries of the snapshots written so far"}, path);
     H5Handle tree{make_group(file, "tree"), H5Gclose};
     if (tree.id < 0) throw_create_failure("/tree", path);
@@ -90,11 +97,28 @@ void write_checkpoint(const std::string& path, Simulation& sim, const std::strin
                         path);
     H5Handle state{make_group(file, "state"), H5Gclose};
     if (state.id < 0) throw_create_failure("/state", path);
-    write_dataset(state.id, "U", dims, U.data(), {"", "conserved variables (block, component, k, j, i), ghosts included"},
-                  path);
-  });
+    write_dataset_rows(state.id, "U", dims, slab, U.data(),
+                       {"", "conserved variables (block, component, k, j, i), ghosts included"}, path);
+  };
+  if (parallel) {
+    // As snapshots (io/hdf5_writer.cpp): all ranks into a temporary, rank 0 publishes it.
+    const std::string temporary = path + ".tmp";
+    std::string failure;
+    try {
+      parallel_file(temporary, fill);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    const int failed = Communicator::first_rank_where(!failure.empty());
+    if (failed >= 0) {
+      if (Communicator::root()) std::remove(temporary.c_str());
+      throw RunError(Communicator::broadcast(failure, failed));
+    }
+    write_on_root([&]() { publish_durably(temporary, path, "checkpoint"); });
+    return;
+  }
+  const std::vector<char> image = file_image(path, U.size() * sizeof(double), fill);
   write_file_durably(path, image.data(), image.size(), "checkpoint");
-  });
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -131,9 +155,8 @@ Checkpoint read_checkpoint(const std::string& path) {
   hsize_t dims[5] = {0, 0, 0, 0, 0};
   if (H5Sget_simple_extent_ndims(space.id) != 5 || H5Sget_simple_extent_dims(space.id, dims, nullptr) != 5)
     fail("/state/U is not a 5-dimensional array");
-  size_t n = 1;
-  for (int d = 0; d < 5; ++d) n *= (c.extents[d] = static_cast<std::int64_t>(dims[d]));
-  c.U = read_double_dataset(state.id, "U", n, fail);
+  for (int d = 0; d < 5; ++d) c.extents[d] = static_cast<std::int64_t>(dims[d]);
+  c.path = path;
   H5Handle tree{H5Gopen2(file.id, "tree", H5P_DEFAULT), H5Gclose};
   const size_t nb = static_cast<size_t>(c.extents[0]);
   const auto level = read_int64_dataset(tree.id, "level", nb, fail);
@@ -184,9 +207,16 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& c, const std::string&
                          "x" + std::to_string(run[2]) +
                          ": a restart cannot change the mesh or the bins (drop those overrides)");
   // This rank's blocks of the checkpoint's (global slot order).
-  const size_t per_block = c.U.size() / static_cast<size_t>(c.extents[0]);
-  const auto own = c.U.begin() + static_cast<std::ptrdiff_t>(per_block * sim.mesh().first_block());
-  const std::vector<double> mine(own, own + static_cast<std::ptrdiff_t>(per_block * sim.grid().num_blocks()));
+  auto fail = [&](const std::string& why) -> void { throw InputError(path, "", why); };
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5Handle file{H5Fopen(c.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (file.id < 0) fail("not a readable HDF5 file (truncated or damaged?); restart from an earlier checkpoint");
+  H5Handle state{H5Gopen2(file.id, "state", H5P_DEFAULT), H5Gclose};
+  if (state.id < 0) fail("incomplete checkpoint: no /state");
+  const size_t per_block = static_cast<size_t>(c.extents[1] * c.extents[2] * c.extents[3] * c.extents[4]);
+  const std::vector<double> mine =
+      read_double_rows(state.id, "U", static_cast<hsize_t>(sim.mesh().first_block()),
+                       static_cast<hsize_t>(sim.grid().num_blocks()), per_block, fail);
   sim.restore(mine, c.time, c.step, c.clipped_mass, c.retried_steps, c.regrid_fallback_cells);
 }
 

@@ -76,6 +76,25 @@ void write_file_durably(const std::string& path, const void* bytes, size_t size,
   fsync_directory(dir);
 }
 
+void publish_durably(const std::string& temporary, const std::string& path, const std::string& what) {
+  const std::string dir = directory_of(path);
+  auto fail = [&](int err, int fd) {
+    if (fd >= 0) ::close(fd);
+    std::error_code ec;
+    const auto size = fs::file_size(temporary, ec);
+    ::unlink(temporary.c_str());
+    throw RunError("cannot write the " + what + " " + path + ": " +
+                   describe_write_failure(err, ec ? 0 : static_cast<size_t>(size), dir) +
+                   "; earlier output files are complete");
+  };
+  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(errno, -1);
+  if (::fsync(fd) != 0) fail(errno, fd);
+  if (::close(fd) != 0) fail(errno, -1);
+  if (::rename(temporary.c_str(), path.c_str()) != 0) fail(errno, -1);
+  fsync_directory(dir);
+}
+
 void write_file_durably(const std::string& path, const std::string& text, const std::string& what) {
   write_file_durably(path, text.data(), text.size(), what);
 }

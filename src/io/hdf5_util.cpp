@@ -39,6 +39,62 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<hsiz
 
 namespace {
 
+// The dataset `name` of dims over the file, this process's rows of it selected.
+void write_rows(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type, const std::vector<hsize_t>& dims,
+                const RowSlab& slab, const void* rows, const Described& what, const std::string& path) {
+  H5Handle space{H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose};
+  H5Handle dcpl{untimed(H5P_DATASET_CREATE), H5Pclose};
+  H5Handle set{H5Dcreate2(parent, name.c_str(), file_type, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT), H5Dclose};
+  if (set.id < 0) throw_create_failure("dataset " + name, path);
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = slab.first;
+  count[0] = slab.count;
+  H5Handle memory{H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose};
+  if (slab.count == 0) {
+    H5Sselect_none(space.id);
+    H5Sselect_none(memory.id);
+  } else {
+    check(H5Sselect_hyperslab(space.id, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), name, path);
+  }
+  H5Handle xfer{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
+#ifdef H5_HAVE_PARALLEL
+  if (slab.collective) check(H5Pset_dxpl_mpio(xfer.id, H5FD_MPIO_COLLECTIVE), name, path);
+#endif
+  check(H5Dwrite(set.id, mem_type, memory.id, space.id, xfer.id, rows), name, path);
+  describe(set.id, what, path);
+}
+
+}  // namespace
+
+void write_dataset_rows(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, const RowSlab& slab,
+                        const double* rows, const Described& what, const std::string& path) {
+  write_rows(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, slab, rows, what, path);
+}
+
+void write_int_dataset_rows(hid_t parent, const std::string& name, const RowSlab& slab, const int* rows,
+                            const Described& what, const std::string& path) {
+  write_rows(parent, name, H5T_STD_I32LE, H5T_NATIVE_INT, {slab.total}, slab, rows, what, path);
+}
+
+void parallel_file(const std::string& path, const std::function<void(hid_t)>& fill) {
+#ifdef H5_HAVE_PARALLEL
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  check(H5Pset_fapl_mpio(fapl.id, MPI_COMM_WORLD, MPI_INFO_NULL), "the MPI-IO file driver", path);
+  H5Handle file{H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id), H5Fclose};
+  if (file.id < 0) throw RunError("HDF5: cannot create " + path);
+  fill(file.id);
+  const herr_t closed = H5Fclose(file.id);
+  file.id = -1;
+  check(closed, "the file (close)", path);
+#else
+  (void)fill;
+  throw RunError("HDF5: " + path + ": this HDF5 has no parallel (MPI-IO) driver; install libhdf5-openmpi-dev");
+#endif
+}
+
+namespace {
+
 // A 1D dataset of integers, stored as `file_type`, read from `mem_type`.
 template <class T>
 void write_integer_dataset(hid_t parent, const std::string& name, const std::vector<T>& data, hid_t file_type,
@@ -187,6 +243,29 @@ std::vector<double> read_double_dataset(hid_t parent, const char* name, size_t e
 
 std::vector<std::int64_t> read_int64_dataset(hid_t parent, const char* name, size_t expected, const Failure& fail) {
   return read_numbers<std::int64_t>(parent, name, expected, H5T_NATIVE_INT64, fail);
+}
+
+std::vector<double> read_double_rows(hid_t parent, const char* name, hsize_t first, hsize_t count, size_t row_values,
+                                     const Failure& fail) {
+  if (H5Lexists(parent, name, H5P_DEFAULT) <= 0) fail(std::string("no dataset '") + name + "'");
+  H5Handle set{H5Dopen2(parent, name, H5P_DEFAULT), H5Dclose};
+  if (set.id < 0) fail(std::string("cannot open dataset '") + name + "'");
+  H5Handle space{H5Dget_space(set.id), H5Sclose};
+  const int rank = H5Sget_simple_extent_ndims(space.id);
+  std::vector<hsize_t> dims(rank > 0 ? rank : 1, 0);
+  if (rank < 1 || H5Sget_simple_extent_dims(space.id, dims.data(), nullptr) != rank || dims[0] < first + count)
+    fail(std::string("dataset '") + name + "' holds fewer rows than " + std::to_string(first + count));
+  std::vector<hsize_t> start(dims.size(), 0), extent = dims;
+  start[0] = first;
+  extent[0] = count;
+  std::vector<double> v(count * row_values);
+  if (count == 0) return v;
+  H5Handle memory{H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr), H5Sclose};
+  if (H5Sselect_hyperslab(space.id, H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr) < 0 ||
+      static_cast<size_t>(H5Sget_select_npoints(space.id)) != v.size() ||
+      H5Dread(set.id, H5T_NATIVE_DOUBLE, memory.id, space.id, H5P_DEFAULT, v.data()) < 0)
+    fail(std::string("cannot read dataset '") + name + "' (truncated?)");
+  return v;
 }
 
 }  // namespace grainshock::h5

@@ -29,6 +29,25 @@ void write_string_attribute(hid_t obj, const char* name, const std::string& valu
 void describe(hid_t obj, const Described& what, const std::string& path);
 void write_dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, const double* data,
                    const Described& what, const std::string& path);
+
+// Rows [first, first + count) of a dataset of `total` rows (blocks) that this
+// process writes: all of them in a file of one process; its own blocks in a
+// file every rank writes at once (parallel_file), collectively.
+struct RowSlab {
+  hsize_t total = 0, first = 0, count = 0;
+  bool collective = false;
+  static RowSlab all(hsize_t n) { return {n, 0, n, false}; }
+};
+// A dataset of dims (dims[0] = slab.total rows); `rows` holds this
+// process's rows, contiguous.
+void write_dataset_rows(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, const RowSlab& slab,
+                        const double* rows, const Described& what, const std::string& path);
+void write_int_dataset_rows(hid_t parent, const std::string& name, const RowSlab& slab, const int* rows,
+                            const Described& what, const std::string& path);
+
+// An HDF5 file at `path` that every rank creates, writes and closes
+// together (MPI-IO); `fill` writes into it. Only where several ranks run.
+void parallel_file(const std::string& path, const std::function<void(hid_t)>& fill);
 void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const Described& what,
                        const std::string& path);
 void write_int64_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data,
@@ -60,5 +79,8 @@ std::string read_string_dataset(hid_t parent, const char* name, const Failure& f
 // A dataset of `expected` values (any shape); fails on another size.
 std::vector<double> read_double_dataset(hid_t parent, const char* name, size_t expected, const Failure& fail);
 std::vector<std::int64_t> read_int64_dataset(hid_t parent, const char* name, size_t expected, const Failure& fail);
+// Rows [first, first + count) of a dataset whose rows hold `row_values` values each.
+std::vector<double> read_double_rows(hid_t parent, const char* name, hsize_t first, hsize_t count, size_t row_values,
+                                     const Failure& fail);
 
 }  // namespace grainshock::h5

@@ -65,11 +65,21 @@ Snapshot take_snapshot(Simulation& sim) {
           }
           if (granular) s.values[f++][o] = alpha_total;
         }
-  // Rank 0 gathers every rank's blocks, in global slot order.
-  for (auto& field : s.values) field = Communicator::gather_to_root(field);
   s.grid.nblocks = sim.mesh().num_global_blocks();
   s.grid.nhalo = 0;
-  if (Communicator::root()) s.boxes = sim.mesh().boxes();
+  s.boxes = sim.mesh().boxes();
+  s.first_block = sim.mesh().first_block();
+  s.own_blocks = g.num_blocks();
+  return s;
+}
+
+Snapshot gather_snapshot(const Snapshot& local) {
+  if (!Communicator::parallel()) return local;
+  Snapshot s = local;
+  // Ranks hold consecutive blocks in rank order.
+  for (auto& field : s.values) field = Communicator::gather_to_root(field);
+  s.first_block = 0;
+  s.own_blocks = Communicator::root() ? s.grid.num_blocks() : 0;
   return s;
 }
 

@@ -1,5 +1,6 @@
 """Runs decks on 1, 2 and 4 MPI ranks and checks that every rank count
-writes the same output: every snapshot's fields and block layout bit for
+writes the same output (on several ranks every rank writes its blocks of
+each snapshot and checkpoint through parallel HDF5): every snapshot's fields and block layout bit for
 bit, history.csv's step, time and dt exactly and its totals to round-off
 (rank-wise partial sums are added in another order). Then a run split over
 ranks and restarted on another number of ranks must end bit for bit where
@@ -63,6 +64,9 @@ def read_history(path):
 
 
 def compare_runs(ref_dir, other_dir, label):
+    leftovers = [f for f in os.listdir(other_dir) if f.endswith(".tmp")]
+    if leftovers:
+        sys.exit(f"FAIL {label}: temporaries left behind: {leftovers}")
     snaps = sorted(f for f in os.listdir(ref_dir) if f.endswith(".h5"))
     if sorted(f for f in os.listdir(other_dir) if f.endswith(".h5")) != snaps or not snaps:
         sys.exit(f"FAIL {label}: snapshot files differ: {snaps} vs {sorted(os.listdir(other_dir))}")

@@ -39,7 +39,7 @@ struct Checkpoint {
   std::vector<int> level;
   std::vector<std::array<std::int64_t, 3>> location;
   std::array<std::int64_t, 5> extents = {0, 0, 0, 0, 0};  // U: block, component, k, j, i
-  std::vector<double> U;
+  std::string path;  // U stays in the file: each rank reads its blocks on restore
 };
 
 // Writes the state of `sim` and `progress` to `path` atomically.

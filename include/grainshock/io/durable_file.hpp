@@ -15,6 +15,11 @@ namespace grainshock {
 void write_file_durably(const std::string& path, const void* bytes, size_t size, const std::string& what);
 void write_file_durably(const std::string& path, const std::string& text, const std::string& what);
 
+// The same for a file already written whole at `temporary` (path + ".tmp",
+// e.g. by every rank through MPI-IO): fsync, rename to `path`, fsync of the
+// directory; on failure the temporary is removed and a RunError thrown.
+void publish_durably(const std::string& temporary, const std::string& path, const std::string& what);
+
 // Removes "*.tmp" files that a killed run left in `dir`; returns their names.
 std::vector<std::string> remove_stale_temporaries(const std::string& dir);
 

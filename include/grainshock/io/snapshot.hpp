@@ -11,10 +11,14 @@ namespace grainshock {
 struct Snapshot {
   double time = 0;
   long step = 0;
-  BlockGrid grid;
-  std::vector<BlockBox> boxes;              // per block: level, corner, cell size
+  BlockGrid grid;                           // grid.num_blocks(): blocks of the whole mesh
+  std::vector<BlockBox> boxes;              // per block of the mesh: level, corner, cell size
   std::vector<std::string> names;           // "gas.rho", ...
-  std::vector<std::vector<double>> values;  // per field: (block, k, j, i) interior cells
+  // Per field: (block, k, j, i) interior cells of blocks [first_block,
+  // first_block + own_blocks): this rank's, or all of them (one rank, or
+  // after gather_snapshot).
+  std::vector<std::vector<double>> values;
+  int first_block = 0, own_blocks = 0;
   BinSet bins;                              // particle materials (bins.n == 0: gas only)
   std::vector<std::string> bin_names;
 };
@@ -22,8 +26,10 @@ struct Snapshot {
 // Names of the output fields of a layout, in file order.
 std::vector<std::string> snapshot_field_names(const VariableLayout& layout);
 // Primitive output fields of the current state (gas.rho, gas.u[, v, w],
-// gas.p, gas.T, ...) of the whole mesh, on rank 0 (every rank calls it; the
-// others get only the time and names).
+// gas.p, gas.T, ...) of this rank's blocks.
 Snapshot take_snapshot(Simulation& sim);
+// The snapshot of the whole mesh on rank 0 (every rank calls it; the others
+// get it without values). The same snapshot on one rank.
+Snapshot gather_snapshot(const Snapshot& local);
 
 }  // namespace grainshock
