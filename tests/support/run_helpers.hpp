@@ -17,20 +17,44 @@ inline Simulation make_simulation(const std::string& yaml, const std::vector<std
   return Simulation(make_run_config(deck));
 }
 
-// Steps to t_end (landing on it exactly), regridding as the deck says;
-// `each_step` sees the state after every step.
+// Steps to t_end (landing on it exactly), regridding as the deck says, as
+// the run loop does; `each_step` sees the state after every step. Returns
+// the cell updates taken (interior cells summed over steps).
 template <class Callback>
-void run_to(Simulation& sim, double t_end, Callback each_step) {
+double run_to(Simulation& sim, double t_end, Callback each_step) {
+  double updates = 0;
   while (sim.time() < t_end * (1 - 1e-13)) {
     double dt = sim.stable_dt();
     if (sim.time() + dt > t_end) dt = t_end - sim.time();
+    updates += static_cast<double>(sim.mesh().global_cells());
     sim.advance_with_retry(dt);
     sim.regrid_if_due();
     each_step(sim);
   }
+  return updates;
 }
-inline void run_to(Simulation& sim, double t_end) {
-  run_to(sim, t_end, [](Simulation&) {});
+inline double run_to(Simulation& sim, double t_end) {
+  return run_to(sim, t_end, [](Simulation&) {});
+}
+
+// The value of `field` in the cell of snapshot `s` that holds (x, y)
+// (whatever its level); NaN outside the mesh.
+inline double sample(const Snapshot& s, const std::vector<double>& field, double x, double y = 0) {
+  const BlockGrid& g = s.grid;
+  const size_t per_block = static_cast<size_t>(g.cells[0]) * g.cells[1] * g.cells[2];
+  for (size_t b = 0; b < s.boxes.size(); ++b) {
+    const BlockBox& box = s.boxes[b];
+    const double p[2] = {x, y};
+    int idx[2] = {0, 0};
+    bool inside = true;
+    for (int d = 0; d < g.dim && d < 2; ++d) {
+      const double f = (p[d] - box.lower[d]) / box.dx[d];
+      inside = inside && f >= 0 && f < g.cells[d];
+      idx[d] = inside ? static_cast<int>(f) : 0;
+    }
+    if (inside) return field[b * per_block + static_cast<size_t>(idx[1]) * g.cells[0] + idx[0]];
+  }
+  return std::nan("");
 }
 
 // Overwrites U, ghosts included, with the mixture state state_at(x, y, z) at

@@ -219,20 +219,6 @@ TEST(AmrCharges, ChargeOnARefinedMeshDepositsItsEnergy) {
 
 namespace {
 
-// Steps to t_end as the run loop does (regrids included); returns the cell
-// updates taken (interior cells summed over steps).
-double run_counting_updates(gs::Simulation& sim, double t_end) {
-  double updates = 0;
-  while (sim.time() < t_end * (1 - 1e-13)) {
-    double dt = sim.stable_dt();
-    if (sim.time() + dt > t_end) dt = t_end - sim.time();
-    updates += static_cast<double>(sim.grid().interior_cells());
-    sim.advance_with_retry(dt);
-    sim.regrid_if_due();
-  }
-  return updates;
-}
-
 // Level of the block holding x (1D).
 int level_at(const gs::Simulation& sim, double x) {
   for (const auto& box : sim.mesh().boxes())
@@ -261,9 +247,9 @@ TEST(AmrAdaptive, SodFollowsTheWavesForFewerCellUpdates) {
     });
   };
   auto uniform = gs::testing::make_simulation(sod_deck(400, 10, ""));
-  const double uniform_updates = run_counting_updates(uniform, 0.2);
+  const double uniform_updates = gs::testing::run_to(uniform, 0.2);
   auto amr = gs::testing::make_simulation(sod_deck(100, 10, adapt));
-  const double amr_updates = run_counting_updates(amr, 0.2);
+  const double amr_updates = gs::testing::run_to(amr, 0.2);
   const double e_uniform = error_of(uniform), e_amr = error_of(amr);
   std::printf("adaptive Sod: L1(rho) %.4e (uniform 400: %.4e), cell updates %.0f (uniform %.0f, ratio %.2f), "
               "%ld regrids, %d blocks at the end\n",
@@ -295,7 +281,7 @@ TEST(AmrAdaptive, RegridsOfAPeriodicRunConserveToRoundOff) {
   ASSERT_EQ(sim.mesh().tree().finest_level(), 2);
   const auto& v = sim.layout();
   const auto before = sim.totals();
-  run_counting_updates(sim, 0.15);
+  gs::testing::run_to(sim, 0.15);
   const auto after = sim.totals();
   const double m = before[v.gas_density()] + before[v.bin_density(0)];
   auto mixture_momentum = [&](const std::vector<double>& t, int d) { return t[v.gas_momentum(d)] + t[v.bin_momentum(0, d)]; };
