@@ -4,7 +4,8 @@ each snapshot and checkpoint through parallel HDF5): every snapshot's fields and
 bit, history.csv's step, time and dt exactly and its totals to round-off
 (rank-wise partial sums are added in another order). Then a run split over
 ranks and restarted on another number of ranks must end bit for bit where
-the one-rank run ends, and bad input or a failing run under mpirun must
+the one-rank run ends (also after SIGTERM to one rank, and after kill -9
+of all ranks mid-run), and bad input or a failing run under mpirun must
 stop every rank with the one-rank exit code instead of hanging.
 
 usage: gs_python rank_independence.py --binary BIN --source SRC --work DIR
@@ -12,9 +13,12 @@ usage: gs_python rank_independence.py --binary BIN --source SRC --work DIR
 import argparse
 import csv
 import os
+import random
 import shutil
+import signal
 import subprocess
 import sys
+import time
 
 import h5py
 import numpy as np
@@ -110,6 +114,9 @@ def main():
         ("shock_cylinder_2d_amr", f"{src}/inputs/shock_cylinder_2d_amr.yaml", ["problem.t_end=2.0e-4", "output.dt=1.0e-4"]),
         ("periodic_dusty_disc_amr", f"{src}/tests/mpi/periodic_dusty_disc_amr.yaml", []),
         ("blast_box_3d", f"{src}/tests/mpi/blast_box_3d.yaml", []),
+        # Curvilinear: halo blocks carry their own radial volumes and areas.
+        ("granular_blast_1d_spherical", f"{src}/inputs/granular_blast_1d_spherical.yaml",
+         ["mesh.block_cells=[20]", "problem.t_end=1.0e-4", "output.dt=5.0e-5"]),
     ]
     for name, deck, overrides in cases:
         dirs = {}
@@ -123,6 +130,13 @@ def main():
             d = os.path.join(args.work, f"{name}.np1.threads2")
             mpirun(1, [args.binary, deck, f"output.dir={d}"] + overrides, threads=2)
             compare_runs(dirs[ranks[0]], d, f"{name} np{ranks[0]} one thread vs np1 two threads")
+
+    # More ranks than blocks: two of four ranks hold nothing.
+    few = {n: os.path.join(args.work, f"two_blocks.np{n}") for n in (1, 4)}
+    for n, d in few.items():
+        mpirun(n, [args.binary, f"{src}/inputs/sod.yaml", f"output.dir={d}", "mesh.block_cells=[200]",
+                   "problem.t_end=0.05", "output.dt=0.025"])
+    compare_runs(few[1], few[4], "two blocks on 4 ranks")
 
     # Checkpoint on 2 ranks half way, restart on 4 (and on 1): the same end.
     deck = f"{src}/inputs/shock_cylinder_2d_amr.yaml"
@@ -139,6 +153,60 @@ def main():
         if why:
             sys.exit(f"FAIL restart np{first} -> np{second}: {why}")
         print(f"ok restart: checkpoint on {first} ranks, restart on {second}, ends bitwise as one rank")
+
+    # SIGTERM to one rank only (as a batch system's signal may reach one
+    # first): every rank stops at the same step, a checkpoint is written,
+    # mpirun exits 143; the run continued on 4 ranks ends bitwise as the
+    # uninterrupted one-rank run.
+    disc = f"{src}/tests/mpi/periodic_dusty_disc_amr.yaml"
+    stopped = os.path.join(args.work, "sigterm")
+    cmd = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", "2", args.binary, disc, f"output.dir={stopped}"]
+    job = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    history = os.path.join(stopped, "history.csv")
+    deadline = time.time() + TIMEOUT
+    while time.time() < deadline and job.poll() is None:
+        if os.path.exists(history) and sum(1 for _ in open(history)) >= 4:  # header + steps 0, 10, 20
+            break
+        time.sleep(0.05)
+    ranks_of_job = [pid for pid in subprocess.run(["pgrep", "-f", f"output.dir={stopped}"], capture_output=True,
+                                                  text=True).stdout.split()
+                    if open(f"/proc/{pid}/cmdline").read().split("\0")[0].endswith("grainshock")]
+    if job.poll() is not None or len(ranks_of_job) != 2:
+        sys.exit(f"FAIL sigterm: the run ended before the signal or has not 2 ranks ({ranks_of_job})")
+    os.kill(int(ranks_of_job[-1]), signal.SIGTERM)
+    out, err = job.communicate(timeout=TIMEOUT)
+    if job.returncode != 143 or err.count("interrupted by SIGTERM") != 1:
+        sys.exit(f"FAIL sigterm: exit {job.returncode} (expected 143), stderr:\n{err[-3000:]}")
+    mpirun(4, [args.binary, "--restart", os.path.join(stopped, "periodic_dusty_disc_amr.checkpoint")])
+    compare_runs(os.path.join(args.work, "periodic_dusty_disc_amr.np1"), stopped,
+                 "SIGTERM to one of 2 ranks, continued on 4")
+
+    # kill -9 of every rank at a random moment of a run that checkpoints
+    # every 3 steps (so often during a parallel checkpoint write): the run
+    # continued from what is on disk ends bitwise as the uninterrupted one.
+    rng = random.Random(7)
+    for attempt in range(3):
+        killed = os.path.join(args.work, f"kill9.{attempt}")
+        cmd = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", "2", args.binary, disc,
+               f"output.dir={killed}", "output.checkpoint_every=3"]
+        job = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        checkpoint = os.path.join(killed, "periodic_dusty_disc_amr.checkpoint")
+        deadline = time.time() + TIMEOUT
+        while time.time() < deadline and job.poll() is None and not os.path.exists(checkpoint):
+            time.sleep(0.02)
+        time.sleep(rng.uniform(0.0, 1.0))
+        pids = subprocess.run(["pgrep", "-f", f"output.dir={killed}"], capture_output=True, text=True).stdout.split()
+        for pid in pids:
+            try:
+                os.kill(int(pid), signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        job.wait(timeout=TIMEOUT)
+        if not os.path.exists(checkpoint):
+            sys.exit(f"FAIL kill -9: no checkpoint in {killed}")
+        mpirun(2, [args.binary, "--restart", checkpoint])
+        compare_runs(os.path.join(args.work, "periodic_dusty_disc_amr.np1"), killed,
+                     f"kill -9 of 2 ranks (attempt {attempt + 1}), continued from the last checkpoint")
 
     # Failures stop every rank with the one-rank exit code.
     r = mpirun(2, [args.binary, deck, "mesh.cells=[96]"], expect=2)
