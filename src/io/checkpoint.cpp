@@ -101,20 +101,7 @@ void write_checkpoint(const std::string& path, Simulation& sim, const std::strin
                        {"", "conserved variables (block, component, k, j, i), ghosts included"}, path);
   };
   if (parallel) {
-    // As snapshots (io/hdf5_writer.cpp): all ranks into a temporary, rank 0 publishes it.
-    const std::string temporary = path + ".tmp";
-    std::string failure;
-    try {
-      parallel_file(temporary, fill);
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
-    const int failed = Communicator::first_rank_where(!failure.empty());
-    if (failed >= 0) {
-      if (Communicator::root()) std::remove(temporary.c_str());
-      throw RunError(Communicator::broadcast(failure, failed));
-    }
-    write_on_root([&]() { publish_durably(temporary, path, "checkpoint"); });
+    write_parallel_file_durably(path, "checkpoint", fill);
     return;
   }
   const std::vector<char> image = file_image(path, U.size() * sizeof(double), fill);

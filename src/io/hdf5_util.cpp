@@ -1,6 +1,10 @@
 #include "hdf5_util.hpp"
 
+#include <cstdio>
+
 #include "grainshock/core/error.hpp"
+#include "grainshock/io/durable_file.hpp"
+#include "grainshock/parallel/communicator.hpp"
 
 namespace grainshock::h5 {
 
@@ -91,6 +95,23 @@ void parallel_file(const std::string& path, const std::function<void(hid_t)>& fi
   (void)fill;
   throw RunError("HDF5: " + path + ": this HDF5 has no parallel (MPI-IO) driver; install libhdf5-openmpi-dev");
 #endif
+}
+
+void write_parallel_file_durably(const std::string& path, const std::string& what,
+                                 const std::function<void(hid_t)>& fill) {
+  const std::string temporary = path + ".tmp";
+  std::string failure;
+  try {
+    parallel_file(temporary, fill);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  const int failed = Communicator::first_rank_where(!failure.empty());
+  if (failed >= 0) {
+    if (Communicator::root()) std::remove(temporary.c_str());
+    throw RunError(Communicator::broadcast(failure, failed));
+  }
+  write_on_root([&]() { publish_durably(temporary, path, what); });
 }
 
 namespace {

@@ -48,6 +48,11 @@ void write_int_dataset_rows(hid_t parent, const std::string& name, const RowSlab
 // An HDF5 file at `path` that every rank creates, writes and closes
 // together (MPI-IO); `fill` writes into it. Only where several ranks run.
 void parallel_file(const std::string& path, const std::function<void(hid_t)>& fill);
+// The same, durably: every rank writes into path + ".tmp", then rank 0
+// fsyncs and renames it (publish_durably). A failure on any rank is thrown
+// on every rank as RunError; `what` names the file ("snapshot").
+void write_parallel_file_durably(const std::string& path, const std::string& what,
+                                 const std::function<void(hid_t)>& fill);
 void write_int_dataset(hid_t parent, const std::string& name, const std::vector<int>& data, const Described& what,
                        const std::string& path);
 void write_int64_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data,

@@ -121,22 +121,7 @@ void write_hdf5_snapshot(const std::string& path, const Snapshot& snap, const Ru
                                      static_cast<hsize_t>(snap.own_blocks), true}
                            : RowSlab::all(total);
   if (Communicator::parallel()) {
-    // Every rank writes its blocks into one file at once (MPI-IO,
-    // collective), under the temporary name; rank 0 then makes it durable
-    // and renames it, as write_file_durably does for one process.
-    const std::string temporary = path + ".tmp";
-    std::string failure;
-    try {
-      parallel_file(temporary, [&](hid_t file) { fill_snapshot(file, snap, meta, slab, path); });
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
-    const int failed = Communicator::first_rank_where(!failure.empty());
-    if (failed >= 0) {
-      if (Communicator::root()) std::remove(temporary.c_str());
-      throw RunError(Communicator::broadcast(failure, failed));
-    }
-    write_on_root([&]() { publish_durably(temporary, path, "snapshot"); });
+    write_parallel_file_durably(path, "snapshot", [&](hid_t file) { fill_snapshot(file, snap, meta, slab, path); });
     return;
   }
   // HDF5 reports most write errors only at close and then leaves its state
