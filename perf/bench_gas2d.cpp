@@ -1,7 +1,9 @@
 // Gas-only 2D cell-update rate: a Kelvin-Helmholtz-like shear layer (smooth,
 // all faces active) at N x N cells, timed over a fixed number of steps after
 // a warm-up. Prints one CSV row: cells,threads,steps,seconds,cell_updates_per_s.
-// usage: bench_gas2d [N=256] [steps=20] [block=32] [--kernel-times]
+// usage: bench_gas2d [N=256] [steps=20] [block=32] [--kernel-times] [--species K]
+// --species K (K >= 2): K ideal gases, the band holding an equal mix of
+// species 2..K and the rest species 1 (the cost of each extra species).
 #include <Kokkos_Core.hpp>
 
 #include <cstdio>
@@ -12,21 +14,46 @@
 #include "grainshock/driver/simulation.hpp"
 #include "kernel_timer.hpp"
 
+static std::string exact_decimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 int main(int argc, char** argv) {
   Kokkos::initialize(argc, argv);
   {
     const int n = argc > 1 ? std::stoi(argv[1]) : 256;
     const int steps = argc > 2 ? std::stoi(argv[2]) : 20;
     const int block = argc > 3 ? std::stoi(argv[3]) : 32;
-    const bool per_kernel = argc > 4 && std::string(argv[4]) == "--kernel-times";
+    bool per_kernel = false;
+    int species = 1;
+    for (int a = 4; a < argc; ++a) {
+      const std::string flag = argv[a];
+      if (flag == "--kernel-times") per_kernel = true;
+      if (flag == "--species" && a + 1 < argc) species = std::stoi(argv[++a]);
+    }
+    std::string gas, band_fractions;
+    if (species > 1) {
+      gas = "gas:\n  default_species: s1\n  species:\n";
+      band_fractions = ", mass_fractions: {";
+      for (int s = 1; s <= species; ++s) {
+        gas += "    - {name: s" + std::to_string(s) + ", gamma: " + std::to_string(1.4 + 0.05 * (s - 1)) +
+               ", molecular_weight: " + std::to_string(0.029 / s) + "}\n";
+        if (s > 1)
+          band_fractions += (s > 2 ? ", s" : "s") + std::to_string(s) + ": " + exact_decimal(1.0 / (species - 1));
+      }
+      band_fractions += "}";
+    }
     const std::string deck_text =
         "problem: {t_end: 1.0}\n"
         "mesh: {dim: 2, cells: [" + std::to_string(n) + ", " + std::to_string(n) + "], block_cells: [" +
         std::to_string(block) + ", " + std::to_string(block) +
         "], lower: [0, 0], upper: [1, 1]}\n"
-        "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n"
+        "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n" + gas +
         "initial:\n  state: {rho: 1.0, p: 2.5, u: -0.5}\n"
-        "  regions:\n    - {shape: box, lower: [0, 0.25], upper: [1, 0.75], state: {rho: 2.0, p: 2.5, u: 0.5, v: 0.01}}\n";
+        "  regions:\n    - {shape: box, lower: [0, 0.25], upper: [1, 0.75], state: {rho: 2.0, p: 2.5, u: 0.5, v: 0.01" +
+        band_fractions + "}}\n";
     grainshock::Deck deck = grainshock::Deck::from_string(deck_text, "bench_gas2d");
     grainshock::Simulation sim(grainshock::make_run_config(deck));
     const double sec = grainshock::perf::time_steps(sim, steps, per_kernel);

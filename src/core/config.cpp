@@ -140,12 +140,49 @@ gas::GasPrimitive gas_state_from_node(const Deck& deck, const YAML::Node& n, con
   return w;
 }
 
+// A state's `mass_fractions`: every name one of gas.species, the sum 1.
+// Absent: all the default species.
+void read_mass_fractions(const Deck& deck, const YAML::Node& n, const std::string& path, const RunConfig& cfg,
+                         double* Y) {
+  for (int s = 0; s < gas::kMaxSpecies; ++s) Y[s] = s == 0 ? 1.0 : 0.0;
+  const YAML::Node m = n["mass_fractions"];
+  if (!m) return;
+  const std::string key = path + ".mass_fractions";
+  if (!deck.has("gas.species"))
+    throw InputError(deck.where(m), key, "a gas composition needs several gases: define them in gas.species");
+  Y[0] = 0.0;
+  double sum = 0;
+  for (auto it = m.begin(); it != m.end(); ++it) {
+    const std::string name = it->first.as<std::string>();
+    const auto found = std::find(cfg.species_names.begin(), cfg.species_names.end(), name);
+    if (found == cfg.species_names.end()) {
+      const std::string near = closest_match(name, cfg.species_names);
+      std::string known;
+      for (const auto& sp : cfg.species_names) known += (known.empty() ? "" : ", ") + sp;
+      throw InputError(deck.where(it->first), key + "." + name,
+                       "unknown species '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                           " (gas.species: " + known + ")");
+    }
+    const double y = it->second.as<double>();
+    Y[found - cfg.species_names.begin()] = y;
+    sum += y;
+  }
+  constexpr double kSumTolerance = 1e-6;
+  if (std::fabs(sum - 1.0) > kSumTolerance)
+    throw InputError(deck.where(m), key,
+                     "the mass fractions sum to " + number(sum) + ", off by " + number(sum - 1.0) +
+                         "; expected a sum of 1 (within " + number(kSumTolerance) + ")");
+  for (int s = 0; s < cfg.species.n; ++s) Y[s] /= sum;  // round-off of the deck's decimals
+}
+
 // A gas state plus its `bins` list: one entry per granular bin, or none.
 MixturePrimitive mixture_state_from_node(const Deck& deck, const YAML::Node& n, const std::string& path,
                                          const RunConfig& cfg) {
   MixturePrimitive w;
-  w.gas = gas_state_from_node(deck, n, path, cfg.eos);
-  const double T_gas = cfg.eos.temperature(w.gas.rho, w.gas.p);
+  read_mass_fractions(deck, n, path, cfg, w.mass_fraction);
+  const gas::IdealGas eos = gas::mixture_gas(cfg.species, w.mass_fraction);
+  w.gas = gas_state_from_node(deck, n, path, eos);
+  const double T_gas = eos.temperature(w.gas.rho, w.gas.p);
   for (auto& b : w.bin) b.T = T_gas;
   const YAML::Node bins = n["bins"];
   if (!bins) return w;
@@ -175,6 +212,67 @@ MixturePrimitive mixture_state_from_node(const Deck& deck, const YAML::Node& n, 
                          ": expected less than the packing limit " + std::to_string(limit) +
                          " (Yu-Standish for these sizes)");
   return w;
+}
+
+// The gas: one (gas.gamma, gas.molecular_weight), or the species of
+// gas.species with the default one first (species 0).
+void read_gas(Deck& deck, RunConfig& cfg) {
+  if (!deck.has("gas.species")) {
+    if (deck.has("gas.default_species")) deck.fail("gas.default_species", "has no effect without gas.species");
+    if (!deck.has("gas.gamma")) deck.set("gas.gamma", YAML::Node(1.4));
+    if (!deck.has("gas.molecular_weight")) deck.set("gas.molecular_weight", YAML::Node(0.0289647));
+    cfg.eos.gamma = deck.real("gas.gamma");
+    cfg.eos.R = gas::kUniversalGasConstant / deck.real("gas.molecular_weight");
+    cfg.species = gas::single_gas(cfg.eos);
+    cfg.species.viscosity[0] = deck.real("gas.viscosity");
+    cfg.species.conductivity[0] = deck.real("gas.conductivity");
+    cfg.species_names = {"gas"};
+    return;
+  }
+  for (const char* key : {"gas.gamma", "gas.molecular_weight"})
+    if (deck.has(key)) deck.fail(key, "give it per species in gas.species, not here (the gas is a mixture)");
+  const YAML::Node list = deck.node("gas.species");
+  if (list.size() == 0) deck.fail("gas.species", "expected at least one species (omit gas.species for one gas)");
+  if (list.size() > static_cast<size_t>(gas::kMaxSpecies))
+    deck.fail("gas.species", "expected at most " + std::to_string(gas::kMaxSpecies) + " species, got " +
+                                 std::to_string(list.size()));
+  std::vector<std::string> names;
+  for (size_t s = 0; s < list.size(); ++s) {
+    const std::string name = list[s]["name"].as<std::string>();
+    if (name.empty() || std::find(names.begin(), names.end(), name) != names.end())
+      throw InputError(deck.where(list[s]), "gas.species[" + std::to_string(s) + "].name",
+                       name.empty() ? "expected a non-empty name" : "the name '" + name + "' is given twice");
+    names.push_back(name);
+  }
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  if (!deck.has("gas.default_species"))
+    deck.fail("gas.species", "gas.default_species is missing: name the species that fills a state without "
+                             "mass_fractions (one of: " + known + ")");
+  const std::string def = deck.string("gas.default_species");
+  const auto found = std::find(names.begin(), names.end(), def);
+  if (found == names.end()) {
+    const std::string near = closest_match(def, names);
+    deck.fail("gas.default_species", "expected one of gas.species (" + known + "), got '" + def + "'" +
+                                         (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+  // The default species first, the others in deck order.
+  std::vector<size_t> order = {static_cast<size_t>(found - names.begin())};
+  for (size_t s = 0; s < names.size(); ++s)
+    if (s != order[0]) order.push_back(s);
+  gas::SpeciesSet& sp = cfg.species;
+  sp.n = static_cast<int>(names.size());
+  sp.conservative_energy_factor = deck.string("gas.interface") == "conservative";
+  for (int s = 0; s < sp.n; ++s) {
+    const YAML::Node e = list[order[s]];
+    sp.gamma[s] = e["gamma"].as<double>();
+    sp.molar_mass[s] = e["molecular_weight"].as<double>();
+    sp.R[s] = gas::kUniversalGasConstant / sp.molar_mass[s];
+    sp.viscosity[s] = e["viscosity"] ? e["viscosity"].as<double>() : deck.real("gas.viscosity");
+    sp.conductivity[s] = e["conductivity"] ? e["conductivity"].as<double>() : deck.real("gas.conductivity");
+    cfg.species_names.push_back(names[order[s]]);
+  }
+  cfg.eos = sp.species_gas(0);
 }
 
 void read_granular(const Deck& deck, RunConfig& cfg) {
@@ -469,7 +567,8 @@ void check_region_coverage(const Deck& deck, const YAML::Node& n, const std::str
 double pocket_radius(const Deck& deck, const YAML::Node& n, const std::string& path, const RunConfig& cfg,
                      const Region& reg, double energy) {
   const BlockGrid& g = cfg.grid;
-  const double volume = energy * (cfg.eos.gamma - 1.0) / reg.state.gas.p;
+  const double gamma = gas::mixture_gas(cfg.species, reg.state.mass_fraction).gamma;
+  const double volume = energy * (gamma - 1.0) / reg.state.gas.p;
   const bool ball = (g.geometry == GeometryKind::Spherical) || (g.geometry == GeometryKind::Cartesian && g.dim == 3) ||
                     (g.geometry == GeometryKind::Axisymmetric && reg.center[0] == 0.0);
   const bool disk = (g.geometry == GeometryKind::Cylindrical) || (g.geometry == GeometryKind::Cartesian && g.dim == 2);
@@ -522,8 +621,8 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
                                               number(hi) + "), got " + number(shock.position));
     // Only the gas is shocked; particles behind the front keep the background state.
     shock.state = cfg.initial.background;
-    shock.state.gas =
-        post_shock_state(cfg.eos, cfg.initial.background.gas, deck.real("initial.shock.mach"), shock.axis, sign);
+    shock.state.gas = post_shock_state(gas::mixture_gas(cfg.species, cfg.initial.background.mass_fraction),
+                                       cfg.initial.background.gas, deck.real("initial.shock.mach"), shock.axis, sign);
     cfg.initial.regions.push_back(shock);
     for (int f = 0; f < 6; ++f) {
       const char* names[6] = {"x_lower", "x_upper", "y_lower", "y_upper", "z_lower", "z_upper"};
@@ -609,8 +708,7 @@ RunConfig make_run_config(Deck& deck) {
   cfg.t_end = deck.real("problem.t_end");
   cfg.max_steps = deck.integer("problem.max_steps");
   cfg.wall_time = deck.real("problem.wall_time");
-  cfg.eos.gamma = deck.real("gas.gamma");
-  cfg.eos.R = gas::kUniversalGasConstant / deck.real("gas.molecular_weight");
+  read_gas(deck, cfg);
   read_mesh(deck, cfg);
   read_granular(deck, cfg);
   read_refinement(deck, cfg);

@@ -79,6 +79,7 @@ std::string describe_expected(const KeySpec& k) {
       break;
     case KeyType::Section: e << "a section (a map of keys)"; break;
     case KeyType::SectionList: e << "a list of sections"; break;
+    case KeyType::RealMap: e << "a map of names to numbers" << range(); break;
   }
   return e.str();
 }
@@ -242,6 +243,11 @@ class Validator {
       case KeyType::Section:
         expect(n.IsMap(), n, spec, shown, show(n));
         check_section(n, spec.path, shown);
+        break;
+      case KeyType::RealMap:
+        expect(n.IsMap(), n, spec, shown, show(n));
+        for (auto it = n.begin(); it != n.end(); ++it)
+          check_scalar_number(it->second, spec, shown + "." + it->first.as<std::string>(), false);
         break;
       case KeyType::SectionList:
         expect(n.IsSequence(), n, spec, shown, show(n));

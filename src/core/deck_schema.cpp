@@ -76,6 +76,9 @@ struct SchemaBuilder {
     real(p + ".u", "0", -1e300, 1e300, "gas x-velocity of " + what + " [m/s]");
     real(p + ".v", "0", -1e300, 1e300, "gas y-velocity of " + what + " [m/s]");
     real(p + ".w", "0", -1e300, 1e300, "gas z-velocity of " + what + " [m/s]");
+    list(p + ".mass_fractions", KeyType::RealMap, 0, 1000, 0, 1,
+         "gas composition of " + what + ": mass fraction per gas.species name, summing to 1 (default: all "
+         "gas.default_species; species not named are 0)");
     add(p + ".bins", KeyType::SectionList,
         "particle state of " + what + ", one entry per granular.bins entry, in order (default: no particles)");
     const std::string b = p + ".bins[]";
@@ -163,8 +166,24 @@ std::vector<KeySpec> build_schema() {
   }
 
   s.section("gas", "ideal-gas properties");
-  s.real("gas.gamma", "1.4", 1.0, 3.0, "ratio of specific heats", true);
-  s.real("gas.molecular_weight", "0.0289647", 0, 1e3, "molecular weight [kg/mol]", true);
+  s.real("gas.gamma", "", 1.0, 3.0, "ratio of specific heats (default 1.4; with gas.species give it per species)",
+         true);
+  s.real("gas.molecular_weight", "", 0, 1e3,
+         "molecular weight [kg/mol] (default 0.0289647, air; with gas.species give it per species)", true);
+  s.add("gas.species", KeyType::SectionList,
+        "several ideal gases (absent: one gas, gas.gamma and gas.molecular_weight); states give their mass "
+        "fractions (docs/model.md, \"Several gases\"); at most 8");
+  s.string("gas.species[].name", "", "the species' name, used in mass_fractions and the output fields").required = true;
+  s.real("gas.species[].gamma", "", 1.0, 3.0, "ratio of specific heats", true).required = true;
+  s.real("gas.species[].molecular_weight", "", 0, 1e3, "molecular weight [kg/mol]", true).required = true;
+  s.real("gas.species[].viscosity", "", 0, 1e300, "dynamic viscosity [Pa s] (default: gas.viscosity)", true);
+  s.real("gas.species[].conductivity", "", 0, 1e300, "thermal conductivity [W/(m K)] (default: gas.conductivity)",
+         true);
+  s.string("gas.default_species", "",
+           "with gas.species: the species a state without mass_fractions holds (required there)");
+  s.choice("gas.interface", "quasi_conservative", {"quasi_conservative", "conservative"},
+           "with gas.species: quasi_conservative advects 1/(gamma-1), keeping p and u uniform across a material "
+           "interface; conservative takes gamma from the mass fractions (pressure oscillates there; for comparison)");
 
   s.real("gas.viscosity", "1.8e-5", 0, 1e300, "dynamic viscosity [Pa s] (drag, heat transfer, PTE)", true);
   s.real("gas.conductivity", "0.026", 0, 1e300, "thermal conductivity [W/(m K)] (heat transfer)", true);
@@ -290,6 +309,7 @@ std::string type_name(const KeySpec& k) {
     case KeyType::RealList: return "list of reals";
     case KeyType::Section: return "section";
     case KeyType::SectionList: return "list of sections";
+    case KeyType::RealMap: return "map of names to reals";
   }
   return "?";
 }
@@ -322,7 +342,7 @@ std::string deck_reference_markdown() {
     std::string def = k.required ? "**required**" : (k.default_yaml.empty() ? "-" : "`" + k.default_yaml + "`");
     std::string range = "-";
     if (k.type == KeyType::Int || k.type == KeyType::Real || k.type == KeyType::IntList ||
-        k.type == KeyType::RealList) {
+        k.type == KeyType::RealList || k.type == KeyType::RealMap) {
       std::ostringstream r;
       if (k.min > -1e299) r << (k.min_exclusive ? "> " : ">= ") << k.min;
       if (k.max < 1e299) r << (k.min > -1e299 ? ", " : "") << "<= " << k.max;

@@ -32,6 +32,15 @@ HistoryRow history_row(Simulation& sim, double edge_alpha, double shock_alpha) {
   }
   row.names.push_back("energy");
   row.values.push_back(energy);
+  if (v.multigas()) {
+    const auto& names = sim.config().species_names;
+    double rest = r[v.gas_density()];
+    for (int s = 1; s < v.nspecies; ++s) rest -= r[v.gas_species_density(s)];
+    for (int s = 0; s < v.nspecies; ++s) {
+      row.names.push_back("gas.mass_" + names.at(s));
+      row.values.push_back(s == 0 ? rest : r[v.gas_species_density(s)]);
+    }
+  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int l = 0; l < v.nbins; ++l) {
     const std::string b = "bin" + std::to_string(l + 1);

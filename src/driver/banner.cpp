@@ -45,6 +45,12 @@ std::string startup_banner(const RunConfig& cfg, const Deck& deck) {
     b << (l ? ", " : "") << "bin" << l + 1 << " " << cfg.granular.names[l] << " (" << m.diameter * 1e6 << " um, "
       << m.density << " kg/m^3)";
   }
+  if (cfg.species.n > 1) {
+    b << "\n  gases    ";
+    for (int s = 0; s < cfg.species.n; ++s)
+      b << (s ? ", " : "") << cfg.species_names[s] << " (gamma " << cfg.species.gamma[s] << ")" << (s ? "" : " default");
+    if (cfg.species.conservative_energy_factor) b << "; gamma from the mass fractions (gas.interface: conservative)";
+  }
   b << "\n  run      to t = " << cfg.t_end << " s" << (cfg.max_steps ? " or " + std::to_string(cfg.max_steps) + " steps" : "")
     << "\n  output   " << cfg.output.dir << " (" << cfg.output.basename << ".NNNNN.h5 ";
   if (cfg.output.dt > 0) b << "every " << cfg.output.dt << " s)\n";

@@ -49,6 +49,7 @@ MemoryEstimate estimate_memory(const RunConfig& cfg) {
   VariableLayout v;
   v.dim = g.dim;
   v.nbins = cfg.granular.bins.n;
+  v.nspecies = cfg.species.n;
   MemoryEstimate e;
   long long per_block = 1;
   for (int d = 0; d < 3; ++d) per_block *= g.extent(d);
@@ -62,7 +63,7 @@ MemoryEstimate estimate_memory(const RunConfig& cfg) {
   // A snapshot holds each output field once in host arrays and once in the
   // HDF5 file image; GPU builds also mirror W and C to the host.
   const double interior = static_cast<double>(blocks) * g.cells[0] * g.cells[1] * g.cells[2];
-  const double outputs = 2.0 * 8.0 * snapshot_field_names(v).size() * interior;
+  const double outputs = 2.0 * 8.0 * snapshot_field_names(v, cfg.species_names).size() * interior;
   const double mirrors = kFieldsOnHost ? 0.0
                                        : 8.0 * (v.num_primitive() + (v.nbins > 0 ? v.num_closures() : 0)) *
                                              static_cast<double>(e.cells_with_ghosts);

@@ -22,6 +22,7 @@
 #include "grainshock/physics/coupling/gravity_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/source_kernel.hpp"
+#include "grainshock/physics/gas/energy_factor_advection.hpp"
 #include "grainshock/physics/gas/gas_kernels.hpp"
 #include "grainshock/physics/gas/hoop_pressure.hpp"
 #include "grainshock/problems/initial_conditions.hpp"
@@ -43,7 +44,7 @@ GhostComponentRules make_ghost_rules(const RunConfig& cfg, const VariableLayout&
   }
   for (int f = 0; f < 6; ++f) {
     double u[kMaxConserved];
-    mixture_to_conserved(cfg.inflow[f], vars, cfg.granular.bins, cfg.eos, u);
+    mixture_to_conserved(cfg.inflow[f], vars, cfg.granular.bins, cfg.species, u);
     for (int c = 0; c < nc; ++c) inflow(c, f) = u[c];
   }
   Kokkos::deep_copy(rules.mirror_sign, sign);
@@ -84,6 +85,7 @@ Simulation::Simulation(const RunConfig& config)
     : config_(config), mesh_(config_.grid, config_.boundary, initial_tree(config_)) {
   layout_.dim = config_.grid.dim;
   layout_.nbins = config_.granular.bins.n;
+  layout_.nspecies = config_.species.n;
   model_ = make_granular_model(config_.granular);
   sources_ = make_source_model(config_.granular);
   fields_.allocate(mesh_.grid(), layout_, config_.integrator == Integrator::Rk4);
@@ -93,7 +95,7 @@ Simulation::Simulation(const RunConfig& config)
 }
 
 void Simulation::paint_initial_state_on_mesh() {
-  paint_initial_state(fields_.U, mesh_.grid(), mesh_.geometry(), layout_, config_.eos, config_.granular.bins,
+  paint_initial_state(fields_.U, mesh_.grid(), mesh_.geometry(), layout_, config_.species, config_.granular.bins,
                       config_.initial);
   primitives_current_ = false;
 }
@@ -189,12 +191,13 @@ void Simulation::fill_ghosts_and_primitives() {
               ConservedStateAdmissible{layout_, config_.eos, config_.granular.bins, config_.granular.alpha_max_single});
   if (granular()) {
     Kokkos::parallel_for("granular::conserved_to_primitive", all_cells(g),
-                         MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins});
+                         MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins,
+                                            config_.species});
     Kokkos::parallel_for("granular::closures", all_cells(g),
                          GranularClosures{fields_.W, fields_.C, layout_, model_});
   } else {
     Kokkos::parallel_for("gas::conserved_to_primitive", all_cells(g),
-                         gas::ConservedToPrimitive{fields_.U, fields_.W, layout_, config_.eos});
+                         gas::ConservedToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.species});
   }
   primitives_current_ = true;
   rate_current_ = false;
@@ -281,6 +284,7 @@ void Simulation::face_fluxes() {
                          gas::GasFaceFlux<DIR>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos, c.muscl,
                                                c.reconstruction});
     take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
+    if (layout_.multigas()) take_fine_face_flux(fields_.A[DIR], mesh_, DIR, "mesh::coarse_fine_face_values");
     return;
   }
   static const char* bin_names[3] = {"granular::ausm_flux_x", "granular::ausm_flux_y", "granular::ausm_flux_z"};
@@ -327,6 +331,17 @@ void Simulation::compute_rhs() {
                            NonConservativeTerms<false>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_,
                                                        mesh_.geometry()});
     }
+  }
+  if (layout_.multigas()) {
+    const auto& A = fields_.A;
+    if (curved)
+      Kokkos::parallel_for("gas::energy_factor_advection_curvilinear", interior,
+                           gas::GasEnergyFactorAdvection<true>{fields_.W, A[0], A[1], A[2], fields_.dU, layout_,
+                                                               mesh_.geometry()});
+    else
+      Kokkos::parallel_for("gas::energy_factor_advection", interior,
+                           gas::GasEnergyFactorAdvection<false>{fields_.W, A[0], A[1], A[2], fields_.dU, layout_,
+                                                                mesh_.geometry()});
   }
   if (granular() && config_.granular.lift)
     Kokkos::parallel_for("granular::lift", interior,
@@ -388,7 +403,8 @@ void Simulation::advance(double dt) {
 // mirrored order (S_Theta S_qD | H | S_qD S_Theta): symmetric Strang splitting.
 void Simulation::apply_sources(double dt, bool before_transport) {
   Kokkos::parallel_for("granular::sources", interior_cells(mesh_.grid()),
-                       GranularSources{fields_.U, layout_, config_.eos, sources_, dt, before_transport});
+                       GranularSources{fields_.U, layout_, config_.eos, config_.species, sources_, dt,
+                                       before_transport});
   primitives_current_ = false;
 }
 

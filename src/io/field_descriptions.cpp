@@ -46,6 +46,9 @@ Described describe_field(const std::string& name) {
       {"p_s", {"Pa", "kinetic-collisional solids pressure of the bin"}},
       {"p_fric", {"Pa", "solids pressure of the bin including friction"}},
   };
+  if (name.rfind("gas.Y_", 0) == 0 && name.size() > 6)
+    return {"1", "mass fraction of gas species " + name.substr(6)};
+  if (name == "gas.gamma") return {"1", "ratio of specific heats of the local gas mixture"};
   const auto [b, key] = split_bin(name);
   const auto& table = b.empty() ? gas : bin;
   const auto it = table.find(key);
@@ -93,6 +96,8 @@ Described describe_history_column(const std::string& name, int dim) {
   if (const auto p = plain.find(name); p != plain.end()) return p->second;
   if (const auto t = totals.find(name); t != totals.end())
     return {per_inactive(t->second.units, dim), t->second.description};
+  if (name.rfind("gas.mass_", 0) == 0 && name.size() > 9)
+    return {per_inactive("kg", dim), "mass of gas species " + name.substr(9)};
   const auto [b, key] = split_bin(name);
   const auto it = bin.find(key);
   if (b.empty() || it == bin.end()) throw std::invalid_argument("no description of history column '" + name + "'");

@@ -4,13 +4,17 @@
 
 namespace grainshock {
 
-std::vector<std::string> snapshot_field_names(const VariableLayout& v) {
+std::vector<std::string> snapshot_field_names(const VariableLayout& v, const std::vector<std::string>& species) {
   const char* vel[3] = {"gas.u", "gas.v", "gas.w"};
   const char* bvel[3] = {".u", ".v", ".w"};
   std::vector<std::string> names = {"gas.rho"};
   for (int d = 0; d < v.dim; ++d) names.push_back(vel[d]);
   names.push_back("gas.p");
   names.push_back("gas.T");
+  if (v.multigas()) {
+    for (int sp = 0; sp < v.nspecies; ++sp) names.push_back("gas.Y_" + species.at(sp));
+    names.push_back("gas.gamma");
+  }
   for (int l = 0; l < v.nbins; ++l) {
     const std::string b = "bin" + std::to_string(l + 1);
     names.push_back(b + ".alpha");
@@ -32,12 +36,13 @@ Snapshot take_snapshot(Simulation& sim) {
   s.time = sim.time();
   s.step = sim.step();
   s.grid = g;
-  s.names = snapshot_field_names(v);
+  s.names = snapshot_field_names(v, sim.config().species_names);
   s.bins = sim.config().granular.bins;
   s.bin_names = sim.config().granular.names;
   const size_t per_block = static_cast<size_t>(g.cells[0]) * g.cells[1] * g.cells[2];
   s.values.assign(s.names.size(), std::vector<double>(per_block * g.num_blocks()));
   const auto& eos = sim.config().eos;
+  const auto& species = sim.config().species;
   const int gx = g.ghosts(0), gy = g.ghosts(1), gz = g.ghosts(2);
   for (int b = 0; b < g.num_blocks(); ++b)
     for (int k = 0; k < g.cells[2]; ++k)
@@ -51,7 +56,17 @@ Snapshot take_snapshot(Simulation& sim) {
           s.values[f++][o] = rho;
           for (int d = 0; d < g.dim; ++d) s.values[f++][o] = W(b, v.prim_velocity(d), K, J, I);
           s.values[f++][o] = p;
-          s.values[f++][o] = eos.temperature(rho, p);
+          if (v.multigas()) {
+            double extra[gas::kMaxSpecies], Y[gas::kMaxSpecies];
+            for (int sp = 1; sp < v.nspecies; ++sp) extra[sp - 1] = W(b, v.prim_mass_fraction(sp), K, J, I);
+            gas::complete_mass_fractions(v.nspecies, extra, Y);
+            const double factor = W(b, v.prim_energy_factor(), K, J, I);
+            s.values[f++][o] = p / (rho * gas::mixture_gas_constant(species, Y));
+            for (int sp = 0; sp < v.nspecies; ++sp) s.values[f++][o] = Y[sp];
+            s.values[f++][o] = 1.0 + 1.0 / factor;
+          } else {
+            s.values[f++][o] = eos.temperature(rho, p);
+          }
           double alpha_total = 0;
           for (int l = 0; l < v.nbins; ++l) {
             const double alpha = W(b, v.prim_alpha(l), K, J, I);

@@ -10,7 +10,7 @@
 namespace grainshock {
 
 void paint_initial_state(const FieldView& U, const BlockGrid& g, const BlockGeometry& geom, const VariableLayout& vars,
-                         const gas::IdealGas& eos, const BinSet& bins, const InitialCondition& ic) {
+                         const gas::SpeciesSet& species, const BinSet& bins, const InitialCondition& ic) {
   Kokkos::View<Region*> regions("regions", ic.regions.size());
   auto host = Kokkos::create_mirror_view(regions);
   for (size_t r = 0; r < ic.regions.size(); ++r) {
@@ -25,7 +25,7 @@ void paint_initial_state(const FieldView& U, const BlockGrid& g, const BlockGeom
   }
   Kokkos::deep_copy(regions, host);
   Kokkos::parallel_for("problems::paint_initial_state", all_cells(g),
-                       PaintInitialState{U, g, geom, vars, eos, bins, ic.background, regions, ic.hydrostatic});
+                       PaintInitialState{U, g, geom, vars, species, bins, ic.background, regions, ic.hydrostatic});
 }
 
 }  // namespace grainshock

@@ -26,7 +26,7 @@ void SolutionFields::allocate(const BlockGrid& grid, const VariableLayout& layou
   for (int d = 0; d < 3; ++d) {
     const bool active = d < grid.dim;
     flux[d] = active ? make_field("flux", grid, nc) : FieldView(std::string("flux_unused"), 0, 0, 0, 0, 0);
-    A[d] = active && granular ? make_field("face", grid, layout.num_face())
+    A[d] = active && layout.needs_face_quantities() ? make_field("face", grid, layout.num_face())
                               : FieldView(std::string("face_unused"), 0, 0, 0, 0, 0);
   }
 }
@@ -36,7 +36,8 @@ long long SolutionFields::components_per_cell(int dim, const VariableLayout& lay
   const bool granular = layout.nbins > 0;
   long long n = 3 * nc + layout.num_primitive() + dim * nc;  // U, U0, dU, W, fluxes
   if (need_accumulator) n += nc;
-  if (granular) n += layout.num_closures() + dim * layout.num_face();
+  if (granular) n += layout.num_closures();
+  if (layout.needs_face_quantities()) n += dim * layout.num_face();
   return n;
 }
 

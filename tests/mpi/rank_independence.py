@@ -117,6 +117,10 @@ def main():
         # Curvilinear: halo blocks carry their own radial volumes and areas.
         ("granular_blast_1d_spherical", f"{src}/inputs/granular_blast_1d_spherical.yaml",
          ["mesh.block_cells=[20]", "problem.t_end=1.0e-4", "output.dt=5.0e-5"]),
+        # Two gases with dust: the partial densities, alpha_g/(gamma-1) and
+        # the face volume flux cross ranks like the rest.
+        ("he_n2_dusty_tube", f"{src}/inputs/he_n2_dusty_tube.yaml",
+         ["mesh.cells=[400]", "mesh.block_cells=[20]", "problem.t_end=1.0e-4", "output.dt=5.0e-5"]),
     ]
     for name, deck, overrides in cases:
         dirs = {}

@@ -3,7 +3,8 @@
 // Methods for Fluid Dynamics", chapter 4: the star-region pressure is the root
 // of the pressure function f(p) = f_L(p) + f_R(p) + (u_R - u_L), found here by
 // a safeguarded Newton iteration; the full solution is then sampled along
-// rays xi = (x - x0) / t.
+// rays xi = (x - x0) / t. Each side may hold its own gas (gamma_L, gamma_R:
+// two gases meeting at the contact); f_K then takes that side's gamma.
 //
 // Host-only, header-only test utility. Not for use inside Kokkos kernels.
 #pragma once
@@ -65,37 +66,39 @@ inline void pressure_function(double p, const PrimState& s, double a,
 // Pressure and velocity in the star region between the left and right waves.
 // Throws std::runtime_error if the data generate vacuum (the pressure
 // positivity condition of Toro eq. 4.40 fails) or a state is invalid.
-inline StarState exact_riemann_star(PrimState L, PrimState R, double gamma) {
+inline StarState exact_riemann_star(PrimState L, PrimState R, double gammaL, double gammaR) {
   using namespace exact_riemann_detail;
-  if (!(gamma > 1.0)) throw std::runtime_error("exact_riemann: gamma must be > 1");
+  if (!(gammaL > 1.0) || !(gammaR > 1.0)) throw std::runtime_error("exact_riemann: gamma must be > 1");
   check_state(L, "left");
   check_state(R, "right");
 
-  const double aL = sound_speed(L, gamma);
-  const double aR = sound_speed(R, gamma);
+  const double aL = sound_speed(L, gammaL);
+  const double aR = sound_speed(R, gammaR);
   const double du = R.u - L.u;
 
-  // f(0) = -(2 aL + 2 aR)/(gamma-1) + du. If f(0) >= 0 there is no positive
-  // root: the two rarefactions separate the gas and a vacuum forms.
-  const double du_crit = 2.0 * (aL + aR) / (gamma - 1.0);
+  // f(0) = -2 aL/(gammaL-1) - 2 aR/(gammaR-1) + du. If f(0) >= 0 there is no
+  // positive root: the two rarefactions separate the gas and a vacuum forms.
+  const double du_crit = 2.0 * aL / (gammaL - 1.0) + 2.0 * aR / (gammaR - 1.0);
   if (du_crit <= du) {
     std::ostringstream os;
     os << "exact_riemann: initial data generate vacuum (u_R - u_L = " << du
-       << " >= 2(a_L + a_R)/(gamma-1) = " << du_crit << ")";
+       << " >= 2 a_L/(gamma_L-1) + 2 a_R/(gamma_R-1) = " << du_crit << ")";
     throw std::runtime_error(os.str());
   }
 
   auto eval = [&](double p, double& fL, double& fR, double& dfsum) {
     double dfL, dfR;
-    pressure_function(p, L, aL, gamma, fL, dfL);
-    pressure_function(p, R, aR, gamma, fR, dfR);
+    pressure_function(p, L, aL, gammaL, fL, dfL);
+    pressure_function(p, R, aR, gammaR, fR, dfR);
     dfsum = dfL + dfR;
     return fL + fR + du;
   };
 
   // Initial guess: two-rarefaction approximation (exact when both waves are
   // rarefactions), which is always positive, capped by the primitive-variable
-  // guess when that is larger and the waves are shocks.
+  // guess when that is larger and the waves are shocks. With two gammas the
+  // mean pressure: the bracketing below makes any positive guess safe.
+  const double gamma = gammaL;
   const double e = 0.5 * (gamma - 1.0) / gamma;
   const double p_trrs =
       std::pow((aL + aR - 0.5 * (gamma - 1.0) * du) /
@@ -103,8 +106,8 @@ inline StarState exact_riemann_star(PrimState L, PrimState R, double gamma) {
                1.0 / e);
   const double p_pvrs = 0.5 * (L.p + R.p) -
                         0.125 * du * (L.rho + R.rho) * (aL + aR);
-  double p = p_trrs;
-  if (p_pvrs > std::fmax(L.p, R.p)) p = p_pvrs;  // two-shock-like data
+  double p = gammaL == gammaR ? p_trrs : 0.5 * (L.p + R.p);
+  if (gammaL == gammaR && p_pvrs > std::fmax(L.p, R.p)) p = p_pvrs;  // two-shock-like data
   if (!(p > 0.0) || !std::isfinite(p)) p = 0.5 * (L.p + R.p);
 
   // Bracket the root: f is monotone increasing in p, f(0) < 0.
@@ -140,11 +143,12 @@ inline StarState exact_riemann_star(PrimState L, PrimState R, double gamma) {
 
 // Exact solution at similarity coordinate xi = (x - x0)/t (Toro section 4.5).
 // On the contact itself (xi == u*) the left star state is returned.
-inline PrimState exact_riemann_sample(PrimState L, PrimState R, double gamma,
+inline PrimState exact_riemann_sample(PrimState L, PrimState R, double gammaL, double gammaR,
                                       double xi) {
   using namespace exact_riemann_detail;
-  const StarState star = exact_riemann_star(L, R, gamma);
+  const StarState star = exact_riemann_star(L, R, gammaL, gammaR);
   const double ps = star.p, us = star.u;
+  const double gamma = xi <= us ? gammaL : gammaR;  // the gas on this side of the contact
   const double gm = (gamma - 1.0) / (gamma + 1.0);
   const double g1 = (gamma - 1.0) / (2.0 * gamma);
   const double g2 = (gamma + 1.0) / (2.0 * gamma);
@@ -189,6 +193,14 @@ inline PrimState exact_riemann_sample(PrimState L, PrimState R, double gamma,
   return {R.rho * std::pow(c, 2.0 / (gamma - 1.0)),
           2.0 / (gamma + 1.0) * (-a + 0.5 * (gamma - 1.0) * R.u + xi),
           R.p * std::pow(c, 2.0 * gamma / (gamma - 1.0))};
+}
+
+// One gas on both sides.
+inline StarState exact_riemann_star(PrimState L, PrimState R, double gamma) {
+  return exact_riemann_star(L, R, gamma, gamma);
+}
+inline PrimState exact_riemann_sample(PrimState L, PrimState R, double gamma, double xi) {
+  return exact_riemann_sample(L, R, gamma, gamma, xi);
 }
 
 struct RiemannCase {

@@ -73,7 +73,7 @@ void paint_state(Simulation& sim, StateAt state_at) {
         for (int i = 0; i < g.extent(0); ++i) {
           const MixturePrimitive w =
               state_at(box.center(0, i, g.ghosts(0)), box.center(1, j, g.ghosts(1)), box.center(2, k, g.ghosts(2)));
-          mixture_to_conserved(w, v, sim.config().granular.bins, sim.config().eos, u);
+          mixture_to_conserved(w, v, sim.config().granular.bins, sim.config().species, u);
           for (int c = 0; c < v.num_conserved(); ++c) U(b, c, k, j, i) = u[c];
         }
   }

@@ -31,11 +31,13 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 
 TEST(Deck, GoodDeckResolvesDefaults) {
   gs::Deck deck = gs::Deck::from_string(kGood, "deck.yaml");
-  EXPECT_DOUBLE_EQ(deck.real("gas.gamma"), 1.4);
   EXPECT_EQ(deck.string("numerics.limiter"), "minmod");
   EXPECT_EQ(deck.string("boundary.x_lower"), "outflow");
   EXPECT_FALSE(deck.has("initial.shock"));
   const auto cfg = gs::make_run_config(deck);
+  // Defaults that depend on other keys (gas.gamma: only without gas.species)
+  // are resolved with the configuration.
+  EXPECT_DOUBLE_EQ(deck.real("gas.gamma"), 1.4);
   EXPECT_EQ(cfg.grid.cells[0], 100);
   EXPECT_EQ(cfg.output.basename, "run");
   const std::string resolved = deck.resolved_yaml();

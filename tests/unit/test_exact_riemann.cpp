@@ -236,3 +236,35 @@ TEST(ExactRiemann, ToroCaseTable) {
 }
 
 }  // namespace
+
+// Two gases (each side its own gamma): the star state must satisfy, with
+// each side's gamma, the Rankine-Hugoniot conditions across the right
+// shock and the isentrope and Riemann invariant across the left
+// rarefaction (He 10 atm | N2 1 atm at 300 K); one gamma on both sides
+// gives the one-gas solution.
+TEST(ExactRiemann, TwoGammaStarStateSatisfiesEachSidesJumpConditions) {
+  using grainshock::testing::PrimState;
+  const double gL = 1.6667, gR = 1.4;
+  const PrimState L{1.6259, 0.0, 1013250.0}, R{1.1379, 0.0, 101325.0};
+  const auto star = grainshock::testing::exact_riemann_star(L, R, gL, gR);
+  // Right shock: the post-shock state sampled just behind it, the shock speed
+  // from mass conservation; momentum and energy then must balance.
+  const auto behind = grainshock::testing::exact_riemann_sample(L, R, gL, gR, star.u + 1e-9);
+  const double S = (behind.rho * behind.u - R.rho * R.u) / (behind.rho - R.rho);
+  const double mass = R.rho * (R.u - S);
+  EXPECT_NEAR(mass * (behind.u - R.u), R.p - behind.p, 1e-9 * R.p * 10);
+  const double eR = R.p / ((gR - 1) * R.rho), eB = behind.p / ((gR - 1) * behind.rho);
+  // Hugoniot: e_B - e_R = (p_B + p_R)/2 (1/rho_R - 1/rho_B)
+  EXPECT_NEAR(eB - eR, 0.5 * (behind.p + R.p) * (1.0 / R.rho - 1.0 / behind.rho), 1e-9 * eB);
+  // Left rarefaction: isentropic p/rho^gL and u + 2a/(gL-1) constant.
+  const auto tail = grainshock::testing::exact_riemann_sample(L, R, gL, gR, star.u - 1e-9);
+  EXPECT_NEAR(tail.p / std::pow(tail.rho, gL), L.p / std::pow(L.rho, gL), 1e-9 * L.p / std::pow(L.rho, gL));
+  const double aL = std::sqrt(gL * L.p / L.rho), aT = std::sqrt(gL * tail.p / tail.rho);
+  EXPECT_NEAR(tail.u + 2 * aT / (gL - 1), L.u + 2 * aL / (gL - 1), 1e-9 * aL);
+  EXPECT_NEAR(tail.p, star.p, 1e-9 * star.p);
+  EXPECT_NEAR(behind.p, star.p, 1e-9 * star.p);
+  const auto one = grainshock::testing::exact_riemann_star(L, R, 1.4, 1.4);
+  const auto same = grainshock::testing::exact_riemann_star(L, R, 1.4);
+  EXPECT_DOUBLE_EQ(one.p, same.p);
+  EXPECT_DOUBLE_EQ(one.u, same.u);
+}

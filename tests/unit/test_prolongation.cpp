@@ -216,7 +216,7 @@ TEST(Prolongation, GranularStateNearPackingStaysAdmissible) {
       w.bin[0].theta = left ? 10.0 : 0.0;
       w.bin[0].T = 300;
       double u[gs::kMaxConserved];
-      gs::mixture_to_conserved(w, v, bins, eos, u);
+      gs::mixture_to_conserved(w, v, bins, gs::gas::single_gas(eos), u);
       for (int c = 0; c < v.num_conserved(); ++c) h(0, c, 0, j, i) = u[c];
     }
   Kokkos::deep_copy(B.coarse, h);

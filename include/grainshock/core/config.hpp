@@ -79,7 +79,9 @@ struct RunConfig {
   RefinementConfig refinement;
   BoundarySet boundary;
   MixturePrimitive inflow[6];  // per face 2*d + side, used where boundary is inflow
-  gas::IdealGas eos;
+  gas::IdealGas eos;         // the gas; with several species, the default species
+  gas::SpeciesSet species;   // gas.species (one entry: the gas above)
+  std::vector<std::string> species_names;
   GranularConfig granular;
   Reconstruction reconstruction = Reconstruction::Muscl;
   MusclScheme muscl;

@@ -7,7 +7,9 @@
 
 namespace grainshock {
 
-enum class KeyType { Bool, Int, Real, String, Choice, IntList, RealList, Section, SectionList };
+// RealMap: a section whose keys are names the deck chooses (species names),
+// each holding a number in [min, max]; the names are checked where they are read.
+enum class KeyType { Bool, Int, Real, String, Choice, IntList, RealList, Section, SectionList, RealMap };
 
 struct KeySpec {
   std::string path;            // "mesh.cells"; list elements use "[]": "initial.regions[].shape"

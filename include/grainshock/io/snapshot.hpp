@@ -23,8 +23,10 @@ struct Snapshot {
   std::vector<std::string> bin_names;
 };
 
-// Names of the output fields of a layout, in file order.
-std::vector<std::string> snapshot_field_names(const VariableLayout& layout);
+// Names of the output fields of a layout, in file order (`species`: the gas
+// species' names, used with several).
+std::vector<std::string> snapshot_field_names(const VariableLayout& layout,
+                                              const std::vector<std::string>& species = {});
 // Primitive output fields of the current state (gas.rho, gas.u[, v, w],
 // gas.p, gas.T, ...) of this rank's blocks.
 Snapshot take_snapshot(Simulation& sim);

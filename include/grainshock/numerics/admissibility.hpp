@@ -19,7 +19,11 @@ enum class Violation : int {
   BinTheta,              // granular temperature negative or not finite
   BinTemperature,        // not positive, or not finite
   CompactionSpeed,       // not finite or negative
+  GasComposition,        // a mass fraction outside [0, 1] (beyond round-off) or 1/(gamma-1) not positive
 };
+
+// Mass fractions may leave [0, 1] by round-off, not by more.
+constexpr double kMassFractionSlack = 1e-6;
 
 KOKKOS_INLINE_FUNCTION bool finite_number(double x) { return x - x == 0.0; }
 
@@ -34,6 +38,17 @@ KOKKOS_INLINE_FUNCTION Violation first_violation(const WView& W, const CView& C,
   if (!(rho > 0.0 && p > 0.0 && finite_number(rho) && finite_number(p))) return Violation::GasDensityOrPressure;
   for (int d = 0; d < v.dim; ++d)
     if (!finite_number(W(b, v.prim_velocity(d), k, j, i))) return Violation::GasVelocity;
+  if (v.multigas()) {
+    const double factor = W(b, v.prim_energy_factor(), k, j, i);
+    if (!(factor > 0.0 && finite_number(factor))) return Violation::GasComposition;
+    double sum = 0;
+    for (int s = 1; s < v.nspecies; ++s) {
+      const double Y = W(b, v.prim_mass_fraction(s), k, j, i);
+      if (!(Y >= -kMassFractionSlack && Y <= 1.0 + kMassFractionSlack)) return Violation::GasComposition;
+      sum += Y;
+    }
+    if (!(sum <= 1.0 + kMassFractionSlack)) return Violation::GasComposition;
+  }
   double alpha_s = 0;
   bool any_present = false;
   for (int l = 0; l < v.nbins; ++l) {
@@ -70,6 +85,7 @@ inline const char* describe(Violation v) {
     case Violation::BinTheta: return "granular temperature negative or not finite";
     case Violation::BinTemperature: return "temperature not positive or not finite";
     case Violation::CompactionSpeed: return "compaction speed not finite";
+    case Violation::GasComposition: return "gas mass fraction outside [0, 1] or 1/(gamma-1) not positive";
   }
   return "?";
 }

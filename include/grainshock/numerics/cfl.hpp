@@ -33,7 +33,9 @@ struct MaxSignalRate {
       rate = kNonPhysicalRate;
       return;
     }
-    const double c = eos.sound_speed(W(b, vars.prim_density(), k, j, i), W(b, vars.prim_pressure(), k, j, i));
+    gas::IdealGas cell_gas = eos;
+    if (vars.multigas()) cell_gas.gamma = 1.0 + 1.0 / W(b, vars.prim_energy_factor(), k, j, i);
+    const double c = cell_gas.sound_speed(W(b, vars.prim_density(), k, j, i), W(b, vars.prim_pressure(), k, j, i));
     double r = 0;
     for (int d = 0; d < vars.dim; ++d) r += (std::fabs(W(b, vars.prim_velocity(d), k, j, i)) + c) / geom.dx(b, d);
     double alpha_solid = 0;

@@ -111,7 +111,7 @@ struct PaintInitialState {
   BlockGrid grid;
   BlockGeometry geom;
   VariableLayout vars;
-  gas::IdealGas eos;
+  gas::SpeciesSet species;
   BinSet bins;
   MixturePrimitive background;
   Kokkos::View<const Region*> regions;
@@ -132,12 +132,13 @@ struct PaintInitialState {
     }
     MixturePrimitive w = inside >= 0 ? regions(inside).state : background;
     if (hydrostatic.on) {
+      const gas::IdealGas eos = gas::mixture_gas(species, w.mass_fraction);
       const double f = hydrostatic.factor(x, grid.dim, eos.R, eos.temperature(w.gas.rho, w.gas.p));
       w.gas.p *= f;
       w.gas.rho *= f;
     }
     double u[kMaxConserved];
-    mixture_to_conserved(w, vars, bins, eos, u);
+    mixture_to_conserved(w, vars, bins, species, u);
     u[vars.gas_energy()] += added_energy;
     for (int c = 0; c < vars.num_conserved(); ++c) U(b, c, k, j, i) = u[c];
   }
@@ -160,7 +161,7 @@ struct PaintedVolume {
 // paints on this mesh (whatever their levels), so it deposits exactly its
 // energy.
 void paint_initial_state(const FieldView& U, const BlockGrid& grid, const BlockGeometry& geom,
-                         const VariableLayout& vars, const gas::IdealGas& eos, const BinSet& bins,
+                         const VariableLayout& vars, const gas::SpeciesSet& species, const BinSet& bins,
                          const InitialCondition& ic);
 
 }  // namespace grainshock

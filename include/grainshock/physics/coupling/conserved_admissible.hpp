@@ -1,7 +1,9 @@
 #pragma once
 // Whether one cell's conserved state is one the solver can run from: gas
 // alpha rho > 0 and p > 0, every bin alpha rho >= 0, PTE >= 0 and internal
-// energy > 0 where present, and the solids below the packing limit. The
+// energy > 0 where present, and the solids below the packing limit; with
+// several gases every partial density in [0, alpha_g rho_g] (they sum to at
+// most that) and alpha_g/(gamma-1) > 0. The
 // check AMR prolongation falls back on (mesh/prolongation.hpp,
 // KeepAdmissible), reading the conserved variables in place.
 #include <Kokkos_Core.hpp>
@@ -41,8 +43,16 @@ struct ConservedStateAdmissible {
       const double m = U(b, vars.gas_momentum(dd), k, j, i);
       kinetic += 0.5 * m * m / arho_g;
     }
-    const double p = eos.pressure(arho_g / alpha_g, kinetic / alpha_g, U(b, vars.gas_energy(), k, j, i) / alpha_g);
-    return p > 0.0;
+    if (!vars.multigas())
+      return eos.pressure(arho_g / alpha_g, kinetic / alpha_g, U(b, vars.gas_energy(), k, j, i) / alpha_g) > 0.0;
+    double partial_sum = 0;
+    for (int s = 1; s < vars.nspecies; ++s) {
+      const double partial = U(b, vars.gas_species_density(s), k, j, i);
+      if (!(partial >= 0.0)) return false;
+      partial_sum += partial;
+    }
+    const double factor = U(b, vars.gas_energy_factor(), k, j, i);
+    return partial_sum <= arho_g && factor > 0.0 && (U(b, vars.gas_energy(), k, j, i) - kinetic) / factor > 0.0;
   }
 };
 

@@ -10,6 +10,8 @@
 #include "grainshock/numerics/reconstruction.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
+#include "grainshock/physics/gas/species_primitives.hpp"
+#include "grainshock/physics/gas/species_set.hpp"
 #include "grainshock/physics/granular/ausm_flux.hpp"
 #include "grainshock/physics/granular/compaction_speed.hpp"
 #include "grainshock/physics/granular/friction.hpp"
@@ -51,6 +53,7 @@ struct MixtureToPrimitive {
   VariableLayout vars;
   gas::IdealGas eos;
   BinSet bins;
+  gas::SpeciesSet species;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     double alpha_s = 0;
@@ -65,9 +68,19 @@ struct MixtureToPrimitive {
       W(b, vars.prim_velocity(d), k, j, i) = u;
       kinetic += 0.5 * rho_g * u * u;
     }
-    const double p = eos.pressure(rho_g, kinetic, U(b, vars.gas_energy(), k, j, i) / alpha_g);
+    double p, T_gas;
+    if (vars.multigas()) {
+      const double factor = gas::multigas_primitives(U, W, vars, species, alpha_g, b, k, j, i);
+      p = (U(b, vars.gas_energy(), k, j, i) / alpha_g - kinetic) / factor;
+      double extra[gas::kMaxSpecies], Y[gas::kMaxSpecies];
+      for (int s = 1; s < vars.nspecies; ++s) extra[s - 1] = W(b, vars.prim_mass_fraction(s), k, j, i);
+      gas::complete_mass_fractions(vars.nspecies, extra, Y);
+      T_gas = p / (rho_g * gas::mixture_gas_constant(species, Y));
+    } else {
+      p = eos.pressure(rho_g, kinetic, U(b, vars.gas_energy(), k, j, i) / alpha_g);
+      T_gas = eos.temperature(rho_g, p);
+    }
     W(b, vars.prim_pressure(), k, j, i) = p;
-    const double T_gas = eos.temperature(rho_g, p);
     for (int l = 0; l < vars.nbins; ++l) {
       const double arho = U(b, vars.bin_density(l), k, j, i);
       const double alpha = arho / bins.mat[l].density;

@@ -9,6 +9,7 @@
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/source_terms.hpp"
+#include "grainshock/physics/gas/species_set.hpp"
 #include "grainshock/state/fields.hpp"
 #include "grainshock/state/variables.hpp"
 
@@ -24,6 +25,7 @@ struct GranularSources {
   FieldView U;
   VariableLayout vars;
   gas::IdealGas eos;
+  gas::SpeciesSet species;
   SourceModel model;
   double dt;
   bool pte_first;  // S_Theta then S_qD (before the transport step), else the reverse
@@ -41,7 +43,10 @@ struct GranularSources {
       bin.pte = U(b, vars.bin_pte(l), k, j, i);
       bin.internal = U(b, vars.bin_internal(l), k, j, i);
     }
-    coupling::integrate_sources_half(c, model.bins.mat, eos, model.transport, model.switches, vars.dim, dt,
+    gas::IdealGas cell_gas = eos;
+    coupling::GasTransport transport = model.transport;
+    if (vars.multigas()) cell_gas_of_mixture(c, b, k, j, i, cell_gas, transport);
+    coupling::integrate_sources_half(c, model.bins.mat, cell_gas, transport, model.switches, vars.dim, dt,
                                      pte_first);
     for (int d = 0; d < vars.dim; ++d) U(b, vars.gas_momentum(d), k, j, i) = c.gas.momentum[d];
     U(b, vars.gas_energy(), k, j, i) = c.gas.energy;
@@ -51,6 +56,24 @@ struct GranularSources {
       U(b, vars.bin_pte(l), k, j, i) = bin.pte;
       U(b, vars.bin_internal(l), k, j, i) = bin.internal;
     }
+  }
+
+  // Several gases: the cell's gamma (advected, or from the mass fractions in
+  // the conservative formulation), R, viscosity and conductivity. The
+  // sources move no gas volume or species, so these hold over the step.
+  KOKKOS_INLINE_FUNCTION void cell_gas_of_mixture(const MixtureCell& c, int b, int k, int j, int i,
+                                                  gas::IdealGas& cell_gas, coupling::GasTransport& transport) const {
+    double alpha_s = 0;
+    for (int l = 0; l < vars.nbins; ++l) alpha_s += c.bin[l].alpha_rho / model.bins.mat[l].density;
+    double extra[gas::kMaxSpecies], Y[gas::kMaxSpecies];
+    for (int s = 1; s < vars.nspecies; ++s) extra[s - 1] = U(b, vars.gas_species_density(s), k, j, i) / c.gas.alpha_rho;
+    gas::complete_mass_fractions(vars.nspecies, extra, Y);
+    cell_gas = species.conservative_energy_factor
+                   ? gas::mixture_gas(species, Y)
+                   : gas::gas_with_energy_factor(species, Y, U(b, vars.gas_energy_factor(), k, j, i) / (1.0 - alpha_s));
+    transport.viscosity = gas::wilke_mixture_property(species, Y, species.viscosity);
+    transport.conductivity = gas::wilke_mixture_property(species, Y, species.conductivity);
+    transport.cp = 0.0;  // from the cell's gamma and R
   }
 };
 

@@ -46,17 +46,20 @@ KOKKOS_INLINE_FUNCTION void star_flux(const IdealGas& eos, const GasPrimitive& w
   f.energy += S * (E_star - E);
 }
 
-KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eos, const GasPrimitive& L, const GasPrimitive& R, int dir,
-                                      GasFlux& flux, InterfaceState& face) {
-  const double cL = eos.sound_speed(L.rho, L.p);
-  const double cR = eos.sound_speed(R.rho, R.p);
+// Each side with its own gas (several species: the two sides may differ);
+// only gamma is read. The Roe-averaged sound speed takes the Roe average of
+// 1/(gamma-1) when the gammas differ.
+KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eosL, const IdealGas& eosR, const GasPrimitive& L,
+                                      const GasPrimitive& R, int dir, GasFlux& flux, InterfaceState& face) {
+  const double cL = eosL.sound_speed(L.rho, L.p);
+  const double cR = eosR.sound_speed(R.rho, R.p);
   double v2L = 0, v2R = 0;
   for (int m = 0; m < 3; ++m) {
     v2L += L.u[m] * L.u[m];
     v2R += R.u[m] * R.u[m];
   }
-  const double HL = (eos.energy_per_volume(L.rho, v2L, L.p) + L.p) / L.rho;
-  const double HR = (eos.energy_per_volume(R.rho, v2R, R.p) + R.p) / R.rho;
+  const double HL = (eosL.energy_per_volume(L.rho, v2L, L.p) + L.p) / L.rho;
+  const double HR = (eosR.energy_per_volume(R.rho, v2R, R.p) + R.p) / R.rho;
   // Roe averages for the Einfeldt speeds.
   const double sL = std::sqrt(L.rho), sR = std::sqrt(R.rho);
   const double wl = sL / (sL + sR), wr = 1.0 - wl;
@@ -67,7 +70,10 @@ KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eos, const GasPrimitive& L
   }
   const double un_roe = wl * L.u[dir] + wr * R.u[dir];
   const double H_roe = wl * HL + wr * HR;
-  const double c_roe = std::sqrt(fmax((eos.gamma - 1.0) * (H_roe - 0.5 * v2roe), 0.0));
+  const double gm1_roe = eosL.gamma == eosR.gamma
+                             ? eosL.gamma - 1.0
+                             : 1.0 / (wl / (eosL.gamma - 1.0) + wr / (eosR.gamma - 1.0));
+  const double c_roe = std::sqrt(fmax(gm1_roe * (H_roe - 0.5 * v2roe), 0.0));
   const double uL = L.u[dir], uR = R.u[dir];
   const double SL = fmin(uL - cL, un_roe - c_roe);
   const double SR = fmax(uR + cR, un_roe + c_roe);
@@ -75,18 +81,24 @@ KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eos, const GasPrimitive& L
   const double s_star = (R.p - L.p + mL * uL - mR * uR) / (mL - mR);
 
   if (SL >= 0.0) {
-    physical_flux(eos, L, dir, flux);
+    physical_flux(eosL, L, dir, flux);
     face = {L.rho, uL, L.p};
   } else if (SR <= 0.0) {
-    physical_flux(eos, R, dir, flux);
+    physical_flux(eosR, R, dir, flux);
     face = {R.rho, uR, R.p};
   } else if (s_star >= 0.0) {
-    star_flux(eos, L, dir, SL, s_star, flux);
+    star_flux(eosL, L, dir, SL, s_star, flux);
     face = {mL / (SL - s_star), s_star, L.p + mL * (s_star - uL)};
   } else {
-    star_flux(eos, R, dir, SR, s_star, flux);
+    star_flux(eosR, R, dir, SR, s_star, flux);
     face = {mR / (SR - s_star), s_star, R.p + mR * (s_star - uR)};
   }
+}
+
+// One gas on both sides.
+KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eos, const GasPrimitive& L, const GasPrimitive& R, int dir,
+                                      GasFlux& flux, InterfaceState& face) {
+  hllc_flux(eos, eos, L, R, dir, flux, face);
 }
 
 }  // namespace grainshock::gas
