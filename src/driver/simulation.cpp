@@ -196,8 +196,12 @@ void Simulation::fill_ghosts_and_primitives() {
     Kokkos::parallel_for("granular::closures", all_cells(g),
                          GranularClosures{fields_.W, fields_.C, layout_, model_});
   } else {
-    Kokkos::parallel_for("gas::conserved_to_primitive", all_cells(g),
-                         gas::ConservedToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.species});
+    if (layout_.multigas())
+      Kokkos::parallel_for("gas::conserved_to_primitive_multigas", all_cells(g),
+                           gas::ConservedToPrimitive<true>{fields_.U, fields_.W, layout_, config_.eos, config_.species});
+    else
+      Kokkos::parallel_for("gas::conserved_to_primitive", all_cells(g),
+                           gas::ConservedToPrimitive<false>{fields_.U, fields_.W, layout_, config_.eos, config_.species});
   }
   primitives_current_ = true;
   rate_current_ = false;
@@ -279,10 +283,16 @@ void Simulation::face_fluxes() {
   const auto& c = config_;
   const auto faces = interior_faces(mesh_.grid(), DIR);
   static const char* gas_names[3] = {"gas::hllc_flux_x", "gas::hllc_flux_y", "gas::hllc_flux_z"};
+  const bool multigas = layout_.multigas();
   if (!granular()) {
-    Kokkos::parallel_for(gas_names[DIR], faces,
-                         gas::GasFaceFlux<DIR>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos, c.muscl,
-                                               c.reconstruction});
+    if (multigas)
+      Kokkos::parallel_for(gas_names[DIR], faces,
+                           gas::GasFaceFlux<DIR, false, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
+                                                              c.muscl, c.reconstruction});
+    else
+      Kokkos::parallel_for(gas_names[DIR], faces,
+                           gas::GasFaceFlux<DIR>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos, c.muscl,
+                                                 c.reconstruction});
     take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
     if (layout_.multigas()) take_fine_face_flux(fields_.A[DIR], mesh_, DIR, "mesh::coarse_fine_face_values");
     return;
@@ -293,9 +303,14 @@ void Simulation::face_fluxes() {
   Kokkos::parallel_for(bin_names[DIR], faces,
                        GranularFaceFlux<DIR>{fields_.W, fields_.C, fields_.flux[DIR], fields_.A[DIR], layout_, model_,
                                              c.muscl, c.reconstruction});
-  Kokkos::parallel_for(mix_names[DIR], faces,
-                       gas::GasFaceFlux<DIR, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
-                                                   c.muscl, c.reconstruction});
+  if (multigas)
+    Kokkos::parallel_for(mix_names[DIR], faces,
+                         gas::GasFaceFlux<DIR, true, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
+                                                           c.muscl, c.reconstruction});
+  else
+    Kokkos::parallel_for(mix_names[DIR], faces,
+                         gas::GasFaceFlux<DIR, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
+                                                     c.muscl, c.reconstruction});
   take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
   take_fine_face_flux(fields_.A[DIR], mesh_, DIR, "mesh::coarse_fine_face_values");
 }

@@ -219,3 +219,33 @@ TEST(Restart, AdaptiveMeshContinuesOnItsTree) {
   for (const std::string f : {"history.csv", "run.xdmf", "run.00003.h5", "run.00004.h5"})
     EXPECT_TRUE(read_text_file(ref / "out" / f) == read_text_file(d / "out" / f)) << f << " differs";
 }
+
+// Several gases with dust: the partial densities and alpha_g/(gamma-1) are
+// part of the checkpoint, so a run stopped half way and continued writes
+// the uninterrupted run's files.
+TEST(Restart, TwoGasRunContinuesAsIfUninterrupted) {
+  const std::string deck =
+      "problem: {name: run, t_end: 2.0e-4}\n"
+      "mesh: {dim: 1, cells: [400], block_cells: [50], lower: [0.0], upper: [1.0]}\n"
+      "boundary: {x_lower: reflecting, x_upper: reflecting}\n"
+      "gas:\n"
+      "  species: [{name: N2, gamma: 1.4, molecular_weight: 0.0280134}, {name: He, gamma: 1.6667, "
+      "molecular_weight: 0.0040026}]\n"
+      "  default_species: N2\n"
+      "granular: {bins: [{diameter: 10.0e-6, density: 2500.0}]}\n"
+      "initial:\n"
+      "  state: {T: 300.0, p: 101325.0, bins: [{alpha: 4.555e-4}]}\n"
+      "  regions: [{shape: halfspace, axis: x, side: below, position: 0.5, state: {T: 300.0, p: 1013250.0, "
+      "mass_fractions: {He: 1.0}}}]\n"
+      "output: {dir: out, dt: 1.0e-4, history_every: 5, checkpoint_dt: 0}\n";
+  const auto whole = fresh_temp_dir("restart_two_gas_whole"), split = fresh_temp_dir("restart_two_gas_split");
+  write_text_file(whole, "deck.yaml", deck);
+  write_text_file(split, "deck.yaml", deck);
+  ASSERT_EQ(run_in(whole, "deck.yaml").code, 0);
+  const auto first = run_in(split, "deck.yaml problem.t_end=1.0e-4 output.checkpoint_dt=1.0e-4");
+  ASSERT_EQ(first.code, 0) << first.output;
+  const auto second = run_in(split, "--restart out/run.checkpoint problem.t_end=2.0e-4 output.checkpoint_dt=0");
+  ASSERT_EQ(second.code, 0) << second.output;
+  for (const char* f : {"history.csv", "run.00002.h5"})
+    EXPECT_TRUE(read_text_file(whole / "out" / f) == read_text_file(split / "out" / f)) << f << " differs";
+}

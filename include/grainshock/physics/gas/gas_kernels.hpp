@@ -15,6 +15,7 @@ namespace grainshock::gas {
 
 // W = (rho, v, p) from U, ghosts included; with several species also the
 // mass fractions and 1/(gamma-1), and p = rho e (gamma-1) with that gamma.
+template <bool MULTIGAS = false>
 struct ConservedToPrimitive {
   FieldView U, W;
   VariableLayout vars;
@@ -32,7 +33,7 @@ struct ConservedToPrimitive {
       kinetic += 0.5 * m * m * inv_rho;
     }
     const double E = U(b, vars.gas_energy(), k, j, i);
-    if (vars.multigas())
+    if (MULTIGAS)
       W(b, vars.prim_pressure(), k, j, i) = (E - kinetic) / multigas_primitives(U, W, vars, species, 1.0, b, k, j, i);
     else
       W(b, vars.prim_pressure(), k, j, i) = eos.pressure(rho, kinetic, E);
@@ -57,8 +58,9 @@ struct ConservedToPrimitive {
 // face from the side of HLLC's contact (the star state of a quantity q per
 // unit mass is rho*_K q_K, so its flux is the mass flux times q_K). The gas
 // volume flux (mass flux over rho_K) goes to A for the non-conservative
-// part of the 1/(gamma-1) advection (GasEnergyFactorAdvection).
-template <int DIR, bool MULTIPHASE = false>
+// part of the 1/(gamma-1) advection (GasEnergyFactorAdvection). MULTIGAS
+// is a template flag so that one gas compiles none of it.
+template <int DIR, bool MULTIPHASE = false, bool MULTIGAS = false>
 struct GasFaceFlux {
   FieldView W, F, A;
   VariableLayout vars;
@@ -78,7 +80,7 @@ struct GasFaceFlux {
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     GasPrimitive L, R;
     const int np = vars.num_gas();  // gas primitives only; bins follow in W
-    constexpr int kMaxGasPrimitives = 5 + kMaxSpecies;
+    constexpr int kMaxGasPrimitives = MULTIGAS ? 5 + kMaxSpecies : 5;
     double left[kMaxGasPrimitives], right[kMaxGasPrimitives], first_left[kMaxGasPrimitives],
         first_right[kMaxGasPrimitives];
     bool positive = true;
@@ -96,7 +98,7 @@ struct GasFaceFlux {
       }
     }
     const int ip = vars.prim_pressure(), ir = vars.prim_density();
-    if (vars.multigas() && reconstruction == Reconstruction::Muscl) reconstruct_partial_densities(b, k, j, i, left, right);
+    if (MULTIGAS && reconstruction == Reconstruction::Muscl) reconstruct_partial_densities(b, k, j, i, left, right);
     positive = left[ir] > 0.0 && right[ir] > 0.0 && left[ip] > 0.0 && right[ip] > 0.0;
     const double* wl = positive ? left : first_left;
     const double* wr = positive ? right : first_right;
@@ -111,11 +113,13 @@ struct GasFaceFlux {
     GasFlux f;
     InterfaceState face;
     IdealGas eosL = eos, eosR = eos;
-    if (vars.multigas()) {
+    if (MULTIGAS) {
       eosL.gamma = 1.0 + 1.0 / wl[vars.prim_energy_factor()];
       eosR.gamma = 1.0 + 1.0 / wr[vars.prim_energy_factor()];
+      hllc_flux(eosL, eosR, L, R, DIR, f, face);
+    } else {
+      hllc_flux(eos, L, R, DIR, f, face);
     }
-    hllc_flux(eosL, eosR, L, R, DIR, f, face);
     double scale = 1.0;
     if (MULTIPHASE) {
       scale = 1.0 - A(b, vars.face_alpha_solid(), k, j, i);
@@ -125,7 +129,7 @@ struct GasFaceFlux {
     F(b, vars.gas_density(), k, j, i) = scale * f.mass;
     for (int d = 0; d < vars.dim; ++d) F(b, vars.gas_momentum(d), k, j, i) = scale * f.momentum[d];
     F(b, vars.gas_energy(), k, j, i) = scale * f.energy;
-    if (vars.multigas()) {
+    if (MULTIGAS) {
       // Upwind by the contact: face.un is s* in the star region, and the
       // supersonic side's own velocity (of the same sign) otherwise.
       const double* up = face.un >= 0.0 ? wl : wr;
@@ -198,7 +202,7 @@ struct GasFaceFlux {
     F(b, vars.gas_density(), k, j, i) += gas_volume_flux * G.rho;
     for (int d = 0; d < vars.dim; ++d) F(b, vars.gas_momentum(d), k, j, i) += gas_volume_flux * G.rho * G.u[d];
     F(b, vars.gas_energy(), k, j, i) += gas_volume_flux * (eosG.energy_per_volume(G.rho, v2, G.p) + G.p);
-    if (vars.multigas()) {
+    if (MULTIGAS) {
       const double* w = from_left ? wl : wr;
       for (int sp = 1; sp < vars.nspecies; ++sp)
         F(b, vars.gas_species_density(sp), k, j, i) += gas_volume_flux * G.rho * w[vars.prim_mass_fraction(sp)];

@@ -48,7 +48,9 @@ KOKKOS_INLINE_FUNCTION void star_flux(const IdealGas& eos, const GasPrimitive& w
 
 // Each side with its own gas (several species: the two sides may differ);
 // only gamma is read. The Roe-averaged sound speed takes the Roe average of
-// 1/(gamma-1) when the gammas differ.
+// 1/(gamma-1) when the gammas differ. ONE_GAS: eosL is eosR (no test, no
+// extra division in the one-gas kernels).
+template <bool ONE_GAS = false>
 KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eosL, const IdealGas& eosR, const GasPrimitive& L,
                                       const GasPrimitive& R, int dir, GasFlux& flux, InterfaceState& face) {
   const double cL = eosL.sound_speed(L.rho, L.p);
@@ -70,7 +72,7 @@ KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eosL, const IdealGas& eosR
   }
   const double un_roe = wl * L.u[dir] + wr * R.u[dir];
   const double H_roe = wl * HL + wr * HR;
-  const double gm1_roe = eosL.gamma == eosR.gamma
+  const double gm1_roe = ONE_GAS || eosL.gamma == eosR.gamma
                              ? eosL.gamma - 1.0
                              : 1.0 / (wl / (eosL.gamma - 1.0) + wr / (eosR.gamma - 1.0));
   const double c_roe = std::sqrt(fmax(gm1_roe * (H_roe - 0.5 * v2roe), 0.0));
@@ -98,7 +100,7 @@ KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eosL, const IdealGas& eosR
 // One gas on both sides.
 KOKKOS_INLINE_FUNCTION void hllc_flux(const IdealGas& eos, const GasPrimitive& L, const GasPrimitive& R, int dir,
                                       GasFlux& flux, InterfaceState& face) {
-  hllc_flux(eos, eos, L, R, dir, flux, face);
+  hllc_flux<true>(eos, eos, L, R, dir, flux, face);
 }
 
 }  // namespace grainshock::gas
