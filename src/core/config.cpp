@@ -121,6 +121,7 @@ BoundaryKind boundary_kind(const std::string& s) {
   if (s == "outflow") return BoundaryKind::Outflow;
   if (s == "reflecting" || s == "axis") return BoundaryKind::Reflecting;  // the axis mirrors like a wall
   if (s == "inflow") return BoundaryKind::Inflow;
+  if (s == "nonreflecting") return BoundaryKind::NonReflecting;
   return BoundaryKind::Periodic;
 }
 
@@ -519,6 +520,9 @@ void read_boundaries(const Deck& deck, RunConfig& cfg) {
       const std::string key = std::string("boundary.") + names[d][s];
       cfg.boundary.kind[d][s] = boundary_kind(deck.string(key));
       if (d >= cfg.grid.dim) continue;
+      const std::string target = key + "_target";
+      if (cfg.boundary.kind[d][s] != BoundaryKind::NonReflecting && deck.has(target))
+        deck.fail(target, "has no effect: " + key + " is not nonreflecting");
       if (cfg.boundary.kind[d][s] != BoundaryKind::Inflow) continue;
       const std::string sec = key + "_inflow";
       if (!deck.has(sec)) deck.fail(key, "inflow needs the section '" + sec + "' (a gas state or post_shock: true)");
@@ -600,6 +604,18 @@ void read_hydrostatic(const Deck& deck, RunConfig& cfg) {
     if (static_cast<int>(ref.size()) != cfg.grid.dim)
       deck.fail("initial.hydrostatic_reference", "expected " + std::to_string(cfg.grid.dim) + " entries (mesh.dim)");
     for (int d = 0; d < cfg.grid.dim; ++d) h.reference[d] = ref[d];
+  }
+}
+
+// Targets of the non-reflecting faces: their own state, or the initial
+// background (the undisturbed gas the waves leave into).
+void read_nonreflecting_targets(const Deck& deck, RunConfig& cfg) {
+  const char* names[6] = {"x_lower", "x_upper", "y_lower", "y_upper", "z_lower", "z_upper"};
+  cfg.nonreflecting_relaxation = deck.real("boundary.nonreflecting_relaxation");
+  for (int f = 0; f < 6; ++f) {
+    const std::string sec = std::string("boundary.") + names[f] + "_target";
+    cfg.nonreflecting_target[f] =
+        deck.has(sec) ? mixture_state_from_node(deck, deck.node(sec), sec, cfg) : cfg.initial.background;
   }
 }
 
@@ -715,6 +731,7 @@ RunConfig make_run_config(Deck& deck) {
   read_boundaries(deck, cfg);
   check_geometry(deck, cfg);
   read_initial(deck, cfg);
+  read_nonreflecting_targets(deck, cfg);
 
   cfg.reconstruction = deck.string("numerics.reconstruction") == "muscl" ? Reconstruction::Muscl
                                                                           : Reconstruction::FirstOrder;

@@ -93,7 +93,7 @@ struct SchemaBuilder {
 
 std::vector<KeySpec> build_schema() {
   SchemaBuilder s;
-  const std::vector<std::string> bc = {"outflow", "reflecting", "inflow", "periodic", "axis"};
+  const std::vector<std::string> bc = {"outflow", "reflecting", "inflow", "periodic", "axis", "nonreflecting"};
 
   s.section("problem", "what is run and for how long", true);
   s.string("problem.name", "run", "name of the run; default output basename");
@@ -156,7 +156,12 @@ std::vector<KeySpec> build_schema() {
              std::string("condition at the ") + face +
                  " face: outflow (zero gradient), reflecting (symmetry wall), inflow (fixed state), "
                  "periodic (both faces of the axis), axis (r = 0 of a curvilinear mesh: symmetric ghosts, "
-                 "a face of zero area)");
+                 "a face of zero area), nonreflecting (characteristic: leaving waves pass, entering ones come "
+                 "from the target state; bins zero gradient)");
+    s.section(f + "_target", std::string("target gas state of a nonreflecting ") + face +
+                                 " face (default: initial.state)")
+        .only_if_given = true;
+    s.gas_state(f + "_target", std::string("the target at ") + face);
     s.section(f + "_inflow", std::string("fixed gas state for an inflow ") + face + " face")
         .only_if_given = true;
     s.boolean(f + "_inflow.post_shock", "false",
@@ -164,6 +169,10 @@ std::vector<KeySpec> build_schema() {
     // Pressure is checked when the face is inflow without post_shock.
     s.gas_state(f + "_inflow", std::string("the inflow at ") + face, false);
   }
+
+  s.real("boundary.nonreflecting_relaxation", "0.25", 0, 10,
+         "nonreflecting faces: sigma of the entering acoustic wave, which pulls the mean state to the target "
+         "over ~L/(sigma c) (Poinsot-Lele; 0: never, pure zero gradient for that wave)");
 
   s.section("gas", "ideal-gas properties");
   s.real("gas.gamma", "", 1.0, 3.0, "ratio of specific heats (default 1.4; with gas.species give it per species)",

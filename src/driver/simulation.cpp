@@ -21,6 +21,7 @@
 #include "grainshock/physics/coupling/bin_hoop_pressure.hpp"
 #include "grainshock/physics/coupling/gravity_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
+#include "grainshock/physics/coupling/nonreflecting_boundary.hpp"
 #include "grainshock/physics/coupling/source_kernel.hpp"
 #include "grainshock/physics/gas/energy_factor_advection.hpp"
 #include "grainshock/physics/gas/gas_kernels.hpp"
@@ -189,6 +190,7 @@ void Simulation::fill_ghosts_and_primitives() {
   const BlockGrid& g = mesh_.grid();
   fill_ghosts(fields_.U, mesh_, ghost_rules_,
               ConservedStateAdmissible{layout_, config_.eos, config_.granular.bins, config_.granular.alpha_max_single});
+  fill_nonreflecting_ghosts();
   if (granular()) {
     Kokkos::parallel_for("granular::conserved_to_primitive", all_cells(g),
                          MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins,
@@ -205,6 +207,25 @@ void Simulation::fill_ghosts_and_primitives() {
   }
   primitives_current_ = true;
   rate_current_ = false;
+}
+
+// The gas part of the ghosts of every nonreflecting face, after the mesh's
+// zero-gradient fill.
+void Simulation::fill_nonreflecting_ghosts() {
+  const BlockGrid& g = mesh_.grid();
+  for (int d = 0; d < g.dim; ++d)
+    for (int side = 0; side < 2; ++side) {
+      if (config_.boundary.kind[d][side] != BoundaryKind::NonReflecting || g.num_blocks() == 0) continue;
+      NonReflectingGhosts k{fields_.U, layout_, g, mesh_.geometry(), config_.eos, config_.species,
+                            config_.granular.bins, config_.nonreflecting_target[2 * d + side], config_.initial.hydrostatic};
+      k.d = d;
+      k.side = side;
+      k.relaxation_per_length = config_.nonreflecting_relaxation / (g.upper[d] - g.lower[d]);
+      const int a0 = d == 0 ? 1 : 0, a1 = d == 2 ? 1 : 2;
+      Kokkos::parallel_for("gas::nonreflecting_ghosts",
+                           Kokkos::MDRangePolicy<Kokkos::Rank<3>>({0, 0, 0}, {g.num_blocks(), g.extent(a1), g.extent(a0)}),
+                           k);
+    }
 }
 
 void Simulation::update_primitives() {

@@ -79,6 +79,8 @@ struct RunConfig {
   RefinementConfig refinement;
   BoundarySet boundary;
   MixturePrimitive inflow[6];  // per face 2*d + side, used where boundary is inflow
+  MixturePrimitive nonreflecting_target[6];  // per face, used where boundary is nonreflecting
+  double nonreflecting_relaxation = 0.25;    // sigma of the entering acoustic wave (NSCBC)
   gas::IdealGas eos;         // the gas; with several species, the default species
   gas::SpeciesSet species;   // gas.species (one entry: the gas above)
   std::vector<std::string> species_names;

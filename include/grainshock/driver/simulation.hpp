@@ -82,6 +82,7 @@ class Simulation {
  private:
   bool granular() const { return layout_.nbins > 0; }
   void fill_ghosts_and_primitives();
+  void fill_nonreflecting_ghosts();
   template <int DIR>
   void face_fluxes();
   void compute_rhs();

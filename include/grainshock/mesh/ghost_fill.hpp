@@ -78,6 +78,7 @@ struct FillGhostCells {
         switch (bc.kind[d][side]) {
           case BoundaryKind::Periodic: gd += side ? -n : n; break;
           case BoundaryKind::Outflow:
+          case BoundaryKind::NonReflecting:
             gd = side ? n - 1 : 0;
             off[d] = 0;
             break;
