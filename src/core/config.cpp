@@ -465,9 +465,15 @@ void read_refinement(const Deck& deck, RunConfig& cfg) {
     bool known = k.field == "gas.rho" || k.field == "gas.p" ||
                  (k.field == "solid.alpha_total" && nbins > 0);
     for (int l = 0; l < nbins; ++l) known = known || k.field == "bin" + std::to_string(l + 1) + ".alpha";
+    // With several gases the mass fraction of any but the default species.
+    std::string fractions;
+    for (int sp = 1; sp < cfg.species.n; ++sp) {
+      known = known || k.field == "gas.Y_" + cfg.species_names[sp];
+      fractions += ", gas.Y_" + cfg.species_names[sp];
+    }
     if (!known)
       throw InputError(deck.where(n["field"]), path + ".field",
-                       "expected gas.rho, gas.p" +
+                       "expected gas.rho, gas.p" + fractions +
                            std::string(nbins > 0 ? ", solid.alpha_total or bin1.alpha .. bin" + std::to_string(nbins) +
                                                        ".alpha"
                                                  : " (the deck has no particle bins)") +

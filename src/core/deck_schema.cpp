@@ -140,7 +140,8 @@ std::vector<KeySpec> build_schema() {
         "buffer cells of it, and coarsens where every criterion is below its derefine threshold (and no zone "
         "holds it)");
   s.string("mesh.adapt.criteria[].field", "",
-           "the field: gas.rho, gas.p, solid.alpha_total (all bins), or binN.alpha (N = 1, 2, ...)")
+           "the field: gas.rho, gas.p, solid.alpha_total (all bins), binN.alpha (N = 1, 2, ...), or gas.Y_NAME "
+           "(several gases: a species other than the default)")
       .required = true;
   s.choice("mesh.adapt.criteria[].method", "loehner", {"loehner", "gradient", "value"},
            "loehner: Loehner's normalised second difference (0..1; refine ~0.8, derefine ~0.2); gradient: the "

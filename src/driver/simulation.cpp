@@ -53,6 +53,13 @@ GhostComponentRules make_ghost_rules(const RunConfig& cfg, const VariableLayout&
   return rules;
 }
 
+// Index of a gas species by name (the deck checked it exists).
+int species_index(const RunConfig& cfg, const std::string& name) {
+  for (size_t s = 0; s < cfg.species_names.size(); ++s)
+    if (cfg.species_names[s] == name) return static_cast<int>(s);
+  throw std::logic_error("no gas species " + name);
+}
+
 GranularModel make_granular_model(const GranularConfig& g) {
   GranularModel m;
   m.bins = g.bins;
@@ -131,6 +138,8 @@ std::vector<int> Simulation::adaptation_flags() {
     else if (c.field == "gas.p") k.comps[k.ncomps++] = layout_.prim_pressure();
     else if (c.field == "solid.alpha_total")
       for (int l = 0; l < layout_.nbins; ++l) k.comps[k.ncomps++] = layout_.prim_alpha(l);
+    else if (c.field.rfind("gas.Y_", 0) == 0)
+      k.comps[k.ncomps++] = layout_.prim_mass_fraction(species_index(config_, c.field.substr(6)));
     else
       k.comps[k.ncomps++] = layout_.prim_alpha(std::stoi(c.field.substr(3)) - 1);  // binN.alpha
     Kokkos::parallel_for("mesh::block_indicators", Kokkos::RangePolicy<>(0, nb), k);

@@ -66,6 +66,10 @@ TEST(DeckSpecies, RefusesUnknownNamesBadSumsAndAMissingDefault) {
   const std::string wrong = deck_error(two_gas_deck("  default_species: H2\n", "{He: 1.0}"));
   EXPECT_TRUE(has(wrong, "gas.default_species: expected one of gas.species (N2, He), got 'H2'")) << wrong;
 
+  const std::string criterion = deck_error(two_gas_deck("  default_species: N2\n", "{He: 1.0}"),
+                                          {"mesh.max_level=1", "mesh.block_cells=[10]",
+                                           "mesh.adapt={every: 2, criteria: [{field: gas.Y_N2, refine: 0.3}]}"});
+  EXPECT_TRUE(has(criterion, "expected gas.rho, gas.p, gas.Y_He")) << criterion;
   const std::string range = deck_error(two_gas_deck("  default_species: N2\n", "{He: 1.5}"));
   EXPECT_TRUE(has(range, "mass_fractions.He")) << range;
   EXPECT_TRUE(has(range, "<= 1")) << range;

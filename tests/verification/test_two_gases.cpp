@@ -163,6 +163,27 @@ TEST(TwoGases, MovingInterfaceOnAdaptiveMesh) {
     EXPECT_NEAR(after[c], before[c], 1e-13 * before[c]) << "component " << c;
 }
 
+// The same in 1D, refined on the helium mass fraction (gas.Y_He), once
+// around the box.
+TEST(TwoGases, MovingInterfaceOnAMeshRefinedOnTheMassFraction) {
+  const std::string amr =
+      ", max_level: 2, adapt: {every: 2, criteria: [{field: gas.Y_He, method: loehner, refine: 0.3, derefine: 0.1}]}";
+  auto sim = gs::testing::make_simulation(interface_deck(1, "quasi_conservative", Dust::None, 1000.0, 1.0, 64, amr));
+  const auto& v = sim.layout();
+  const std::vector<double> before = sim.totals();
+  gs::testing::run_to(sim, sim.config().t_end);
+  const std::vector<double> after = sim.totals();
+  const Spread d = deviation(gs::take_snapshot(sim), 1.0e5, 100.0, 0.0);
+  std::printf("1D AMR on Y_He: max |dp|/p = %.3e, |du|/u = %.3e, %ld regrids\n", d.p, d.u, sim.regrids());
+  EXPECT_GT(sim.regrids(), 10);
+  EXPECT_LT(d.p, 1e-11);
+  EXPECT_LT(d.u, 1e-11);
+  // Round-off: ~1e-16 per step over ~1500 steps and 20 regrids (measured
+  // 1.1e-13 for the helium).
+  for (const int c : {v.gas_density(), v.gas_species_density(1)})
+    EXPECT_NEAR(after[c], before[c], 1e-12 * before[c]) << "component " << c;
+}
+
 namespace {
 
 // He 10 atm | N2 1 atm at 300 K, diaphragm at 0.5 m of a 1 m closed tube,
