@@ -59,6 +59,12 @@ void check(int rc, const char* what) {
   throw std::runtime_error(std::string("MPI ") + what + " failed: " + std::string(text, len));
 }
 
+// Makes `view` hold at least n values (its contents are not kept).
+template <class View>
+void grow(View& view, size_t n, const char* label) {
+  if (view.extent(0) < n) view = View(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), n);
+}
+
 ExchangeStatistics g_stats;
 bool g_gpu_aware = false;
 
@@ -71,20 +77,24 @@ void exchange(const ExchangeRound& round, const FieldView& from, const FieldView
   if (round.empty()) return;
   const auto start = std::chrono::steady_clock::now();
   const long long nc = static_cast<long long>(from.extent(1));
-  Buffer send("mesh::exchange_send", round.send_first.back() * nc);
-  Buffer recv("mesh::exchange_recv", round.recv_first.back() * nc);
+  const size_t send_size = static_cast<size_t>(round.send_first.back() * nc);
+  const size_t recv_size = static_cast<size_t>(round.recv_first.back() * nc);
+  grow(round.send_buffer, send_size, "mesh::exchange_send");
+  grow(round.recv_buffer, recv_size, "mesh::exchange_recv");
+  const Buffer send = round.send_buffer, recv = round.recv_buffer;
   copy_boxes<true>(round.send, round.send_extent, from, send);
   Kokkos::fence();
   // Host buffers for the messages (the same memory on host builds), or
   // the device buffers themselves where MPI reads device memory.
   using Unmanaged = Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
-  Kokkos::View<double*, Kokkos::HostSpace> send_staging, recv_staging;
+  const auto head = [](const auto& view, size_t n) { return Kokkos::subview(view, std::make_pair(size_t(0), n)); };
   if (!g_gpu_aware) {
-    send_staging = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), send);
-    recv_staging = Kokkos::create_mirror_view(Kokkos::HostSpace(), recv);
+    grow(round.send_staging, send_size, "mesh::exchange_send_host");
+    grow(round.recv_staging, recv_size, "mesh::exchange_recv_host");
+    Kokkos::deep_copy(head(round.send_staging, send_size), head(send, send_size));
   }
-  auto send_host = g_gpu_aware ? Unmanaged(send.data(), send.size()) : Unmanaged(send_staging);
-  auto recv_host = g_gpu_aware ? Unmanaged(recv.data(), recv.size()) : Unmanaged(recv_staging);
+  auto send_host = g_gpu_aware ? Unmanaged(send.data(), send_size) : Unmanaged(round.send_staging.data(), send_size);
+  auto recv_host = g_gpu_aware ? Unmanaged(recv.data(), recv_size) : Unmanaged(round.recv_staging.data(), recv_size);
   const int np = static_cast<int>(round.peers.size());
   std::vector<MPI_Request> requests;
   requests.reserve(2 * np);
@@ -105,7 +115,7 @@ void exchange(const ExchangeRound& round, const FieldView& from, const FieldView
           "Isend");
   }
   check(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
-  if (!g_gpu_aware) Kokkos::deep_copy(recv, recv_staging);
+  if (!g_gpu_aware) Kokkos::deep_copy(head(recv, recv_size), head(round.recv_staging, recv_size));
   copy_boxes<false>(round.recv, round.recv_extent, into, recv);
   Kokkos::fence();
   g_stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

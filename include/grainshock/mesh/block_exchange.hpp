@@ -38,6 +38,12 @@ struct ExchangeRound {
   std::vector<long long> send_first, recv_first;  // per peer: first cell in the buffer (size peers + 1)
   Kokkos::View<ExchangeBox*> send, recv;    // boxes in buffer order
   int send_extent[3] = {1, 1, 1}, recv_extent[3] = {1, 1, 1};  // largest box per direction
+  // The message buffers, kept from one exchange of this round to the next
+  // and grown when a field with more components comes (a device allocation
+  // per ghost fill costs more than the copy on a GPU). Mutable: a cache, not
+  // part of what the round is.
+  mutable Kokkos::View<double*> send_buffer, recv_buffer;
+  mutable Kokkos::View<double*, Kokkos::HostSpace> send_staging, recv_staging;
   bool empty() const { return peers.empty(); }
   // Cells sent in one round (communication volume, for perf/).
   long long cells_sent() const { return send_first.empty() ? 0 : send_first.back(); }
