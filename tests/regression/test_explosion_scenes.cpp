@@ -80,3 +80,42 @@ TEST(ExplosionScenes, SphericalBlastStaysPositiveAndWeakensFasterThanPlanar) {
   std::printf("blast at t = 0.2 ms: peak pressure spherical %.3e Pa, planar %.3e Pa\n", ps, pt);
   EXPECT_LT(ps, 0.1 * pt);
 }
+
+// Explosion products (gamma 1.2) against air (gamma 1.4), 1D spherical
+// (inputs/blast_products_air_1d.yaml): the air shock leads the products-air
+// contact, which overshoots and falls back (the fireball's edge); each
+// gas's mass is conserved to round-off over spherical volumes until the
+// shock reaches the outer face, and the mass fractions stay in [0, 1].
+// The contact's largest radius is a regression guard (measured 0.409 m at
+// 0.5 ms, 0.365 m at 1 ms).
+TEST(ExplosionScenes, ProductsAgainstAirKeepTheirOwnGasBehindTheShock) {
+  auto sim = load("blast_products_air_1d.yaml", {});
+  const auto& v = sim.layout();
+  const std::vector<double> before = sim.totals();
+  double contact_max = 0, contact = 0, shock = 0;
+  auto fronts = [&](gs::Simulation& s) {
+    const auto snap = gs::take_snapshot(s);
+    const auto& p = gs::testing::field_values(snap, "gas.p");
+    const auto& y = gs::testing::field_values(snap, "gas.Y_products");
+    contact = shock = 0;
+    for (size_t o = 0; o < p.size(); ++o) {
+      const double r = gs::testing::snapshot_center(snap, o, 0);
+      if (p[o] > 1.1 * 101325.0) shock = std::max(shock, r);
+      if (y[o] > 0.5) contact = std::max(contact, r);
+      ASSERT_GE(y[o], -1e-12);
+      ASSERT_LE(y[o], 1.0 + 1e-12);
+    }
+    contact_max = std::max(contact_max, contact);
+  };
+  for (const double t : {2.5e-4, 5.0e-4, 7.5e-4, 1.0e-3}) {
+    gs::testing::run_to(sim, t);
+    fronts(sim);
+    std::printf("t = %.2e s: air shock at %.4f m, products-air contact at %.4f m\n", t, shock, contact);
+    EXPECT_LT(contact, shock);
+  }
+  const std::vector<double> after = sim.totals();
+  for (const int c : {v.gas_density(), v.gas_species_density(1)})
+    EXPECT_NEAR(after[c], before[c], 1e-12 * before[c]) << "component " << c;
+  EXPECT_GT(contact_max, contact + 0.02) << "the contact overshoots and falls back";
+  EXPECT_NEAR(contact_max, 0.409, 0.03);
+}
