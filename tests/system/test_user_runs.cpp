@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,5 +125,32 @@ TEST(UserRuns, OutputIsSelfDescribingAndTheReadmeListsEveryField) {
     std::string shown = c.rfind("bin", 0) == 0 ? "binN" + c.substr(c.find('.')) : c;
     EXPECT_NE(readme.find("`" + shown + "`"), std::string::npos) << "README's history table lacks " << shown;
   }
+  fs::remove_all(dir);
+}
+
+// Several gases: the species fields and history columns are described in
+// the files and listed in the README (as gas.Y_NAME, gas.mass_NAME).
+TEST(UserRuns, TwoGasOutputIsSelfDescribingAndInTheReadme) {
+  const auto dir = fresh_temp_dir("described_two_gas");
+  const auto out = dir / "out";
+  const std::string deck = std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/he_n2_dusty_tube.yaml";
+  ASSERT_EQ(run_binary(deck + " problem.max_steps=2 mesh.cells=[200] mesh.block_cells=[50] output.dir=" + out.string()).code,
+            0);
+  hid_t file = H5Fopen((out / "he_n2_dusty_tube.00001.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  std::vector<std::pair<std::string, bool>> datasets;
+  H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets);
+  H5Fclose(file);
+  const std::string readme = read_text_file(std::string(GRAINSHOCK_SOURCE_DIR) + "/README.md");
+  std::set<std::string> species_fields;
+  for (const auto& [name, described] : datasets) {
+    EXPECT_TRUE(described) << name << " lacks units or description";
+    if (name.rfind("fields/gas.Y_", 0) == 0 || name == "fields/gas.gamma") species_fields.insert(name);
+  }
+  EXPECT_EQ(species_fields, (std::set<std::string>{"fields/gas.Y_He", "fields/gas.Y_N2", "fields/gas.gamma"}));
+  for (const char* shown : {"`gas.Y_NAME`", "`gas.gamma`", "`gas.mass_NAME`"})
+    EXPECT_NE(readme.find(shown), std::string::npos) << "README lacks " << shown;
+  const std::string columns = read_text_file(out / "history.columns.csv");
+  for (const char* c : {"\ngas.mass_N2,", "\ngas.mass_He,"}) EXPECT_NE(columns.find(c), std::string::npos) << c;
   fs::remove_all(dir);
 }
