@@ -21,7 +21,9 @@ boundary:
   x_lower: axis
   x_upper: outflow
 numerics:
-  cfl: 0.4
+  # 0.4 fails in the first step at 16 cells (the fuzz tests shrink every
+  # deck so), where the charge spans a cell and a half; 0.3 holds.
+  cfl: 0.3
 gas:
   species:
     - {name: air, gamma: 1.4, molecular_weight: 0.0289647}
