@@ -138,50 +138,49 @@ TEST(TwoGases, MovingInterfaceKeepsPressureAndVelocityUniform2D) {
   check_interface(2, Dust::Touching, 300.0, 0.25, 48);
 }
 
-// The interface carried across coarse-fine boundaries: a 2D adaptive mesh
-// (2 levels, refined on the density, regridded every 2 steps) moves its
-// refined blocks with the helium disc. p and u stay uniform as on the
-// uniform mesh (prolongation, restriction and the flux correction treat the
-// partial densities, alpha_g/(gamma-1) and the face volume flux like the
-// rest), and each species' mass is conserved to round-off.
-TEST(TwoGases, MovingInterfaceOnAdaptiveMesh) {
-  const std::string amr =
-      ", max_level: 2, adapt: {every: 2, criteria: [{field: gas.rho, method: loehner, refine: 0.3, derefine: 0.1}]}";
-  auto sim = gs::testing::make_simulation(interface_deck(2, "quasi_conservative", Dust::Touching, 300.0, 0.1, 32, amr));
+namespace {
+
+// An interface deck on a 2-level adaptive mesh refined on `field` (Loehner,
+// every 2 steps): p and u must stay uniform as on the uniform mesh, the
+// refined blocks must move (more than `min_regrids` regrids), and the gas
+// and helium masses must hold to `mass_tolerance` (relative).
+void check_adaptive_interface(int dim, Dust dust, double T_n2, double crossings, int cells, const std::string& field,
+                              long min_regrids, double mass_tolerance) {
+  const std::string amr = ", max_level: 2, adapt: {every: 2, criteria: [{field: " + field +
+                          ", method: loehner, refine: 0.3, derefine: 0.1}]}";
+  auto sim = gs::testing::make_simulation(interface_deck(dim, "quasi_conservative", dust, T_n2, crossings, cells, amr));
   const auto& v = sim.layout();
   const std::vector<double> before = sim.totals();
   gs::testing::run_to(sim, sim.config().t_end);
   const std::vector<double> after = sim.totals();
-  const Spread d = deviation(gs::take_snapshot(sim), 1.0e5, 100.0, 50.0);
-  std::printf("2D AMR: max |dp|/p = %.3e, |du|/|u| = %.3e, %ld regrids, He mass change %.3e, N2 %.3e\n", d.p, d.u,
-              sim.regrids(), (after[v.gas_species_density(1)] - before[v.gas_species_density(1)]) / before[v.gas_species_density(1)],
-              (after[v.gas_density()] - before[v.gas_density()]) / before[v.gas_density()]);
-  EXPECT_GT(sim.regrids(), 3) << "the refined region must move";
+  const Spread d = deviation(gs::take_snapshot(sim), 1.0e5, 100.0, dim > 1 ? 50.0 : 0.0);
+  const int he = v.gas_species_density(1), gas = v.gas_density();
+  std::printf("%dD AMR on %s: max |dp|/p = %.3e, |du|/|u| = %.3e, %ld regrids, He mass change %.3e, gas %.3e\n", dim,
+              field.c_str(), d.p, d.u, sim.regrids(), (after[he] - before[he]) / before[he],
+              (after[gas] - before[gas]) / before[gas]);
+  EXPECT_GT(sim.regrids(), min_regrids) << "the refined region must move";
   EXPECT_LT(d.p, 1e-11);
   EXPECT_LT(d.u, 1e-11);
-  for (const int c : {v.gas_density(), v.gas_species_density(1)})
-    EXPECT_NEAR(after[c], before[c], 1e-13 * before[c]) << "component " << c;
+  for (const int c : {gas, he}) EXPECT_NEAR(after[c], before[c], mass_tolerance * before[c]) << "component " << c;
+}
+
+}  // namespace
+
+// The interface carried across coarse-fine boundaries: a 2D adaptive mesh
+// refined on the density moves its refined blocks with the helium disc.
+// p and u stay uniform as on the uniform mesh (prolongation, restriction
+// and the flux correction treat the partial densities, alpha_g/(gamma-1)
+// and the face volume flux like the rest), and each species' mass is
+// conserved to round-off.
+TEST(TwoGases, MovingInterfaceOnAdaptiveMesh) {
+  check_adaptive_interface(2, Dust::Touching, 300.0, 0.1, 32, "gas.rho", 3, 1e-13);
 }
 
 // The same in 1D, refined on the helium mass fraction (gas.Y_He), once
-// around the box.
+// around the box. Round-off: ~1e-16 per step over ~1500 steps and 20
+// regrids (measured 1.1e-13 for the helium).
 TEST(TwoGases, MovingInterfaceOnAMeshRefinedOnTheMassFraction) {
-  const std::string amr =
-      ", max_level: 2, adapt: {every: 2, criteria: [{field: gas.Y_He, method: loehner, refine: 0.3, derefine: 0.1}]}";
-  auto sim = gs::testing::make_simulation(interface_deck(1, "quasi_conservative", Dust::None, 1000.0, 1.0, 64, amr));
-  const auto& v = sim.layout();
-  const std::vector<double> before = sim.totals();
-  gs::testing::run_to(sim, sim.config().t_end);
-  const std::vector<double> after = sim.totals();
-  const Spread d = deviation(gs::take_snapshot(sim), 1.0e5, 100.0, 0.0);
-  std::printf("1D AMR on Y_He: max |dp|/p = %.3e, |du|/u = %.3e, %ld regrids\n", d.p, d.u, sim.regrids());
-  EXPECT_GT(sim.regrids(), 10);
-  EXPECT_LT(d.p, 1e-11);
-  EXPECT_LT(d.u, 1e-11);
-  // Round-off: ~1e-16 per step over ~1500 steps and 20 regrids (measured
-  // 1.1e-13 for the helium).
-  for (const int c : {v.gas_density(), v.gas_species_density(1)})
-    EXPECT_NEAR(after[c], before[c], 1e-12 * before[c]) << "component " << c;
+  check_adaptive_interface(1, Dust::None, 1000.0, 1.0, 64, "gas.Y_He", 10, 1e-12);
 }
 
 namespace {
