@@ -86,19 +86,31 @@ herr_t collect_dataset(hid_t obj, const char* name, const H5O_info_t* info, void
   return 0;
 }
 
+// Runs inputs/DECK (2 steps, 200 cells) into `out`; the datasets of its
+// second snapshot NAME.00001.h5 (empty, with a test failure, if the run or
+// the file fails).
+std::vector<std::pair<std::string, bool>> short_run_datasets(const std::string& deck, const std::string& name,
+                                                             const fs::path& out) {
+  std::vector<std::pair<std::string, bool>> datasets;
+  const BinaryResult r = run_binary(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/" + deck +
+                                    " problem.max_steps=2 mesh.cells=[200] mesh.block_cells=[50] output.dir=" +
+                                    out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  hid_t file = H5Fopen((out / (name + ".00001.h5")).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(file, 0);
+  if (file < 0) return datasets;
+  H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets);
+  H5Fclose(file);
+  return datasets;
+}
+
 }  // namespace
 
 TEST(UserRuns, OutputIsSelfDescribingAndTheReadmeListsEveryField) {
   const auto dir = fresh_temp_dir("described");
   const auto out = dir / "out";
-  const std::string deck = std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/shock_cloud_1d_case1.yaml";
-  ASSERT_EQ(run_binary(deck + " problem.max_steps=2 mesh.cells=[200] mesh.block_cells=[50] output.dir=" + out.string()).code,
-            0);
-  hid_t file = H5Fopen((out / "shock_cloud_1d_case1.00001.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  ASSERT_GE(file, 0);
-  std::vector<std::pair<std::string, bool>> datasets;
-  H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets);
-  H5Fclose(file);
+  const auto datasets = short_run_datasets("shock_cloud_1d_case1.yaml", "shock_cloud_1d_case1", out);
+  ASSERT_FALSE(datasets.empty());
   const std::string readme = read_text_file(std::string(GRAINSHOCK_SOURCE_DIR) + "/README.md");
   size_t fields = 0;
   for (const auto& [name, described] : datasets) {
@@ -133,14 +145,8 @@ TEST(UserRuns, OutputIsSelfDescribingAndTheReadmeListsEveryField) {
 TEST(UserRuns, TwoGasOutputIsSelfDescribingAndInTheReadme) {
   const auto dir = fresh_temp_dir("described_two_gas");
   const auto out = dir / "out";
-  const std::string deck = std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/he_n2_dusty_tube.yaml";
-  ASSERT_EQ(run_binary(deck + " problem.max_steps=2 mesh.cells=[200] mesh.block_cells=[50] output.dir=" + out.string()).code,
-            0);
-  hid_t file = H5Fopen((out / "he_n2_dusty_tube.00001.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  ASSERT_GE(file, 0);
-  std::vector<std::pair<std::string, bool>> datasets;
-  H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets);
-  H5Fclose(file);
+  const auto datasets = short_run_datasets("he_n2_dusty_tube.yaml", "he_n2_dusty_tube", out);
+  ASSERT_FALSE(datasets.empty());
   const std::string readme = read_text_file(std::string(GRAINSHOCK_SOURCE_DIR) + "/README.md");
   std::set<std::string> species_fields;
   for (const auto& [name, described] : datasets) {
