@@ -549,10 +549,57 @@ void read_boundaries(const Deck& deck, RunConfig& cfg) {
   }
 }
 
+// The granular shock and contact radii along rays from a blast centre, and
+// the ejecta front above a surface (thesis Sec. 6.2-6.3).
+void read_blast_diagnostics(Deck& deck, RunConfig& cfg) {
+  OutputConfig& o = cfg.output;
+  o.shock_alpha = deck.real("output.shock_alpha");
+  o.contact_alpha = deck.has("output.contact_alpha") ? deck.real("output.contact_alpha") : o.edge_alpha;
+  if (deck.has("output.contact_alpha") && !(o.contact_alpha < o.shock_alpha))
+    deck.fail("output.contact_alpha", "expected a fraction below output.shock_alpha = " + number(o.shock_alpha) +
+                                          ", got " + number(o.contact_alpha));
+  const int dim = cfg.grid.dim;
+  const bool rays = deck.has("output.blast_rays"), center = deck.has("output.blast_center");
+  const bool surface = deck.has("output.surface_height");
+  if ((rays || center || surface) && cfg.granular.bins.n == 0)
+    deck.fail(rays ? "output.blast_rays" : center ? "output.blast_center" : "output.surface_height",
+              "needs particle bins (granular.bins): it follows the solids fraction");
+  if (o.shock_alpha > 0 && dim == 3)
+    deck.fail("output.shock_alpha", "expected 0 on a 3D mesh (the shock and contact radii are measured in 1D and 2D)");
+  if (rays && dim != 2) deck.fail("output.blast_rays", "only on 2D meshes (1D measures along +x)");
+  if (rays && !(o.shock_alpha > 0))
+    deck.fail("output.blast_rays", "needs output.shock_alpha > 0 (the threshold of the granular shock front)");
+  if (surface && dim != 2) deck.fail("output.surface_height", "only on 2D meshes (the ejecta rise along y)");
+  if (center) {
+    const auto c = deck.reals("output.blast_center");
+    if (static_cast<int>(c.size()) != dim)
+      deck.fail("output.blast_center", "expected " + std::to_string(dim) + " coordinates (one per mesh dimension), got " +
+                                           std::to_string(c.size()));
+    for (int d = 0; d < dim; ++d) o.blast_center[d] = c[d];
+  }
+  if (dim == 2 && o.shock_alpha > 0) {
+    if (!center) deck.fail("output.blast_center", "missing: a 2D mesh with output.shock_alpha needs the rays' start");
+    o.blast_rays = rays ? deck.reals("output.blast_rays") : std::vector<double>{0.0};
+    for (size_t a = 0; a < o.blast_rays.size(); ++a)
+      for (size_t b = 0; b < a; ++b)
+        if (o.blast_rays[a] == o.blast_rays[b])
+          deck.fail("output.blast_rays", "expected distinct angles (" + number(o.blast_rays[a]) + " is given twice)");
+  }
+  o.ejecta = surface;
+  if (surface) {
+    o.surface_height = deck.real("output.surface_height");
+    if (!(o.surface_height > cfg.grid.lower[1] && o.surface_height < cfg.grid.upper[1]))
+      deck.fail("output.surface_height", "expected a height inside the domain along y (" + number(cfg.grid.lower[1]) +
+                                             " to " + number(cfg.grid.upper[1]) + "), got " + number(o.surface_height));
+  }
+}
+
 // Refuses a region that paints no cell centre (outside the domain, inverted,
 // or smaller than a cell between centres); warns where it paints every cell.
+// On a refined mesh a region may be resolved only by finer cells, known once
+// the mesh is built: the painting checks there (problems/initial_conditions.cpp).
 void check_region_coverage(const Deck& deck, const YAML::Node& n, const std::string& path, const Region& reg,
-                           const BlockGrid& g) {
+                           const BlockGrid& g, bool refined) {
   if (reg.shape == RegionShape::Box)
     for (int d = 0; d < g.dim; ++d)
       if (!(reg.upper[d] > reg.lower[d]))
@@ -560,7 +607,7 @@ void check_region_coverage(const Deck& deck, const YAML::Node& n, const std::str
                          "expected upper > lower in every dimension (dimension " + std::to_string(d) + ": " +
                              number(reg.lower[d]) + " to " + number(reg.upper[d]) + ")");
   const long long painted = cells_painted(reg, g);
-  if (painted == 0)
+  if (painted == 0 && !refined)
     throw InputError(deck.where(n), path,
                      "the region covers no cell centre of the mesh (it lies outside the domain or between cell "
                      "centres); move it inside the domain or remove it");
@@ -669,7 +716,7 @@ void read_initial(const Deck& deck, RunConfig& cfg) {
                        "missing required key: a region needs a state, or an energy or tnt_mass (a charge)");
     if (n["state"]) reg.state = mixture_state_from_node(deck, n["state"], path + ".state", cfg);
     if (pocket) reg.radius = pocket_radius(deck, n, path, cfg, reg, energy);
-    check_region_coverage(deck, n, path, reg, cfg.grid);
+    check_region_coverage(deck, n, path, reg, cfg.grid, cfg.refinement.max_level > 0);
     if (charge && !pocket) {
       if (n["state"])
         throw InputError(deck.where(n), path + ".state",
@@ -776,7 +823,7 @@ RunConfig make_run_config(Deck& deck) {
     cfg.output.lifting_layer_top = deck.real("output.lifting.layer_top");
     cfg.output.lifting_shock_fraction = deck.real("output.lifting.shock_fraction");
   }
-  cfg.output.shock_alpha = deck.real("output.shock_alpha");
+  read_blast_diagnostics(deck, cfg);
   check_output_name(deck, "problem.name", cfg.name);
   if (cfg.output.basename != cfg.name) check_output_name(deck, "output.basename", cfg.output.basename);
   check_output_dir(deck, cfg.output.dir);

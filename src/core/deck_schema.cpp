@@ -304,7 +304,23 @@ std::vector<KeySpec> build_schema() {
          "contact_radius)", true);
   s.real("output.shock_alpha", "0", 0, 1,
          "total solids fraction that marks the granular shock front: history.csv gets granular_shock_radius "
-         "(largest x above it) and contact_radius (smallest x above output.edge_alpha); 0: neither");
+         "(the largest distance from output.blast_center along a ray where the total exceeds it) and "
+         "contact_radius (the largest distance inside that front where the total is at most output.contact_alpha: "
+         "the cavity's edge); in 1D along +x (the radius on curvilinear meshes), in 2D one pair of columns per "
+         "output.blast_rays angle; 0: neither");
+  s.real("output.contact_alpha", "", 0, 1,
+         "total solids fraction at or below which a cell inside the granular shock is in the cavity (contact_radius; "
+         "default: output.edge_alpha); between the cavity's dust haze and the compacted shell");
+  s.list("output.blast_center", KeyType::RealList, 1, 3, -1e300, 1e300,
+         "where the rays of granular_shock_radius and contact_radius start [m] (default: the origin; in 2D give "
+         "the charge's centre)");
+  s.list("output.blast_rays", KeyType::RealList, 1, 8, -180, 180,
+         "2D: the rays' directions in degrees from +x towards +y (in r-z, 90 is up the axis and -90 down it); "
+         "columns granular_shock_radius_<angle>deg and contact_radius_<angle>deg (default [0])");
+  s.real("output.surface_height", "", -1e300, 1e300,
+         "2D: y of the initial granular surface [m]: history.csv gets ejecta_height, the height above it of the "
+         "highest cell on the vertical line x = output.blast_center[0] (the axis in r-z) whose total solids "
+         "fraction exceeds output.edge_alpha (0 while none)");
   return std::move(s.keys);
 }
 

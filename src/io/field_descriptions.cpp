@@ -72,8 +72,12 @@ Described describe_history_column(const std::string& name, int dim) {
        {"m", "largest x (the radius on curvilinear meshes) where the total solids fraction exceeds output.shock_alpha: "
              "the granular shock front (nan: nowhere)"}},
       {"contact_radius",
-       {"m", "smallest x (radius) where the total solids fraction exceeds output.edge_alpha: where the driving gas "
-             "meets the particles (nan: nowhere)"}},
+       {"m", "largest x (radius) inside the granular shock where the total solids fraction is at most "
+             "output.contact_alpha: the cavity's edge, where the driving gas meets the particles (nan: no shock, or "
+             "no cavity inside it)"}},
+      {"ejecta_height",
+       {"m", "height above output.surface_height of the highest cell on the line x = output.blast_center[0] whose "
+             "total solids fraction exceeds output.edge_alpha: the ejecta front (0: none above the surface)"}},
       {"tic_lifted",
        {"1", "total incombustible content of the dust above output.lifting.layer_top: rock mass / (rock + coal) "
              "mass of the bins marked kind rock or coal (nan: none lifted)"}},
@@ -96,6 +100,18 @@ Described describe_history_column(const std::string& name, int dim) {
   if (const auto p = plain.find(name); p != plain.end()) return p->second;
   if (const auto t = totals.find(name); t != totals.end())
     return {per_inactive(t->second.units, dim), t->second.description};
+  for (const std::string stem : {"granular_shock_radius_", "contact_radius_"})
+    if (name.rfind(stem, 0) == 0 && name.size() > stem.size() + 3 && name.compare(name.size() - 3, 3, "deg") == 0) {
+      const std::string angle = name.substr(stem.size(), name.size() - stem.size() - 3);
+      const Described along = plain.at(stem.substr(0, stem.size() - 1));
+      return {along.units, "along the ray from output.blast_center at " + angle +
+                               " degrees from +x towards +y, " +
+                               (stem[0] == 'g' ? "the largest distance where the total solids fraction exceeds "
+                                                 "output.shock_alpha: the granular shock front (nan: nowhere)"
+                                               : "the largest distance inside the granular shock where the total "
+                                                 "solids fraction is at most output.contact_alpha: the cavity's edge "
+                                                 "(nan: no shock, or no cavity inside it)")};
+    }
   if (name.rfind("gas.mass_", 0) == 0 && name.size() > 9)
     return {per_inactive("kg", dim), "mass of gas species " + name.substr(9)};
   const auto [b, key] = split_bin(name);

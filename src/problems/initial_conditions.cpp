@@ -15,8 +15,16 @@ void paint_initial_state(const FieldView& U, const BlockGrid& g, const BlockGeom
   auto host = Kokkos::create_mirror_view(regions);
   for (size_t r = 0; r < ic.regions.size(); ++r) {
     host(r) = ic.regions[r];
-    if (!host(r).deposit) continue;
-    const double volume = sum_in_block_order("problems::charge_volume", g, PaintedVolume{geom, host(r), g.dim});
+    const double volume = sum_in_block_order("problems::region_volume", g, PaintedVolume{geom, host(r), g.dim});
+    if (!host(r).deposit) {
+      // Regions given by state are checked against the root cells when the
+      // deck is read; on a refined mesh only here, on the cells built.
+      if (!(volume > 0))
+        throw RunError("initial.regions[" + std::to_string(r) +
+                       "]: the region covers no cell centre of the refined mesh (it lies outside the domain or "
+                       "between cell centres); move it, enlarge it, or refine the mesh around it (mesh.refine)");
+      continue;
+    }
     if (!(volume > 0))
       throw RunError("initial.regions: the charge of " + std::to_string(host(r).energy) +
                      " J covers no cell centre of the mesh (it is smaller than one cell or outside the "

@@ -402,6 +402,10 @@ def keep_regions_on_cells(deck):
                 if region["upper"][d] - region["lower"][d] < 1.5 * h:
                     region["lower"][d], region["upper"][d] = centre - 0.75 * h, centre + 0.75 * h
         elif region["shape"] == "sphere":
+            if "radius" not in region:  # a pocket sized by its energy: keep its state on a cell and a half
+                region.pop("energy", None)
+                region.pop("tnt_mass", None)
+                region["radius"] = 0.0
             region["radius"] = max(region["radius"], 0.75 * max(dx))
         elif region["shape"] == "halfspace":
             d = "xyz".index(region.get("axis", "x"))

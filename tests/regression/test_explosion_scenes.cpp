@@ -119,3 +119,84 @@ TEST(ExplosionScenes, ProductsAgainstAirKeepTheirOwnGasBehindTheShock) {
   EXPECT_GT(contact_max, contact + 0.02) << "the contact overshoots and falls back";
   EXPECT_NEAR(contact_max, 0.409, 0.03);
 }
+
+namespace {
+
+// Least-squares slope of ln R against ln t.
+double power_law_exponent(const std::vector<double>& t, const std::vector<double>& R) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(t.size());
+  for (size_t k = 0; k < t.size(); ++k) {
+    const double x = std::log(t[k]), y = std::log(R[k]);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+// Sec. 6.3: the 2D axisymmetric subsurface explosion
+// (inputs/subsurface_explosion_2d.yaml) at its default cells, the charge
+// 3 m deep so the shock stays in the regolith over 20-80 ms. Independent
+// expectations: far from the surface the granular shock is spherical, and
+// both fronts grow with the exponent of the 1D spherical run of the same
+// charge, grains and cells (within the 10 %; measured: shock 0.362
+// at -45 and 0.372 at 0 degrees against 0.369, contact 0.369 and 0.362
+// against 0.379). The sphericity bounds come from the charge itself,
+// painted on cells as a cylinder two cells wide and four high (the shock
+// 18 % farther along the axis at 4 ms in the deck's run): the axis bounds
+// (measured 1.08 at 20 ms, 1.03 at 80 ms) are regression guards; the
+// midplane must agree with 45 degrees within two cells.
+TEST(ExplosionScenes, SubsurfaceExplosionShockIsNearlySphericalWithThe1DExponent) {
+  const std::string deep = "[0.0,17.0]";
+  auto rz = load("subsurface_explosion_2d.yaml", {"initial.regions[1].center=" + deep,
+                                                   "mesh.refine[0].center=" + deep, "output.blast_center=" + deep});
+  const double pocket = rz.config().initial.regions.at(1).radius;
+  const double dx = 20.0 / 40 / 16;  // the finest cells
+  char radius[64];
+  std::snprintf(radius, sizeof radius, "initial.regions[0].radius=%.17g", pocket);
+  auto sphere = load("granular_blast_1d_spherical.yaml",
+                     {"mesh.upper=[5.0]", "mesh.cells=[160]", "mesh.block_cells=[32]", radius,
+                      "output.contact_alpha=" + std::to_string(rz.config().output.contact_alpha)});
+  ASSERT_DOUBLE_EQ(sphere.grid().dx[0], dx);
+  const auto& o = rz.config().output;
+  std::vector<double> t, shock_1d, contact_1d, axis, diagonal, midplane, contact_diagonal, contact_midplane;
+  for (const double target : {0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08}) {
+    gs::testing::run_to(rz, target);
+    gs::testing::run_to(sphere, target);
+    const auto h = gs::history_row(rz, o.edge_alpha, o.shock_alpha);
+    const auto s = gs::history_row(sphere, o.edge_alpha, o.shock_alpha);
+    t.push_back(target);
+    shock_1d.push_back(column(s, "granular_shock_radius"));
+    contact_1d.push_back(column(s, "contact_radius"));
+    axis.push_back(column(h, "granular_shock_radius_-90deg"));
+    diagonal.push_back(column(h, "granular_shock_radius_-45deg"));
+    midplane.push_back(column(h, "granular_shock_radius_0deg"));
+    contact_diagonal.push_back(column(h, "contact_radius_-45deg"));
+    contact_midplane.push_back(column(h, "contact_radius_0deg"));
+    std::printf("t = %.0f ms: shock 1D %.4f, axis %.4f, -45 %.4f, 0 %.4f m; contact 1D %.4f, -45 %.4f, 0 %.4f m; "
+                "retried %.0f\n",
+                target * 1e3, shock_1d.back(), axis.back(), diagonal.back(), midplane.back(), contact_1d.back(),
+                contact_diagonal.back(), contact_midplane.back(), column(h, "retried_steps"));
+    EXPECT_LT(axis.back() / diagonal.back(), 1.12);
+    EXPECT_GE(axis.back() / diagonal.back(), 1.0 - 2 * dx / diagonal.back());
+    EXPECT_NEAR(midplane.back(), diagonal.back(), 2 * dx);
+    EXPECT_GT(contact_diagonal.back(), pocket);
+    EXPECT_LT(contact_diagonal.back(), diagonal.back());
+    EXPECT_LT(column(h, "solid.clipped_mass"), 1e-9 * column(h, "bin1.mass"));
+  }
+  EXPECT_LT(axis.back() / diagonal.back(), 1.06);
+  const double n_1d = power_law_exponent(t, shock_1d), n_contact_1d = power_law_exponent(t, contact_1d);
+  std::printf("exponents over 20-80 ms: shock 1D %.4f, axis %.4f, -45 %.4f, 0 %.4f; contact 1D %.4f, -45 %.4f, "
+              "0 %.4f\n",
+              n_1d, power_law_exponent(t, axis), power_law_exponent(t, diagonal), power_law_exponent(t, midplane),
+              n_contact_1d, power_law_exponent(t, contact_diagonal), power_law_exponent(t, contact_midplane));
+  // Not along the axis: the cylinder-shaped charge gives that ray its early
+  // lead, which it loses (measured 0.328 against the 1D 0.369; reported).
+  for (const auto* R : {&diagonal, &midplane}) EXPECT_NEAR(power_law_exponent(t, *R), n_1d, 0.1 * n_1d);
+  for (const auto* R : {&contact_diagonal, &contact_midplane})
+    EXPECT_NEAR(power_law_exponent(t, *R), n_contact_1d, 0.1 * n_contact_1d);
+}

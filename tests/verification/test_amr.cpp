@@ -217,6 +217,48 @@ TEST(AmrCharges, ChargeOnARefinedMeshDepositsItsEnergy) {
   EXPECT_NEAR(deposited, E, 1e-11 * background);
 }
 
+// A pocket of gas smaller than a root cell but resolved by a refined zone is
+// painted on the zone's cells (it was refused against the root cells); the
+// same pocket where no zone refines is refused once the mesh is built.
+TEST(AmrCharges, PocketResolvedOnlyByARefinedZoneIsPainted) {
+  const std::string base =
+      "problem: {t_end: 1.0}\n"
+      "mesh: {dim: 1, geometry: spherical, cells: [16], block_cells: [8], lower: [0.0], upper: [1.0],"
+      " max_level: 2, refine: [{shape: sphere, center: [0.0], radius: 0.1, level: 2}]}\n"
+      "boundary: {x_lower: axis, x_upper: reflecting}\n"
+      "gas: {gamma: 1.4}\n"
+      "initial:\n"
+      "  state: {rho: 1.0, p: 1000.0}\n";
+  // Root cells are 1/16 wide (first centre 1/32), the zone's 1/64 (centres
+  // 1/128, 3/128, ...): a pocket of radius 0.03 holds two of the zone's.
+  auto sim = gs::testing::make_simulation(
+      base + "  regions: [{shape: sphere, center: [0.0], radius: 0.03, state: {rho: 1.0, p: 1.0e5}}]\n");
+  const auto snap = gs::take_snapshot(sim);
+  const auto& p = gs::testing::field_values(snap, "gas.p");
+  int painted = 0;
+  for (size_t c = 0; c < p.size(); ++c) {
+    const double x = gs::testing::snapshot_center(snap, c, 0);
+    if (x < 0.03) {
+      EXPECT_DOUBLE_EQ(p[c], 1.0e5) << "x " << x;
+      ++painted;
+    } else {
+      EXPECT_DOUBLE_EQ(p[c], 1000.0) << "x " << x;
+    }
+  }
+  EXPECT_EQ(painted, 2);
+  // The root block [0.5, 1] stays on level 0 (centres 0.71875, 0.78125).
+  const std::string away =
+      base + "  regions: [{shape: sphere, center: [0.75], radius: 0.02, state: {rho: 1.0, p: 1.0e5}}]\n";
+  try {
+    auto unresolved = gs::testing::make_simulation(away);
+    ADD_FAILURE() << "a pocket between root cell centres outside every zone was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("initial.regions[0]: the region covers no cell centre of the refined mesh"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 namespace {
 
 // Level of the block holding x (1D).

@@ -29,6 +29,11 @@ struct OutputConfig {
   long log_every = 100;
   double edge_alpha = 5e-5;  // volume fraction marking a cloud edge
   double shock_alpha = 0;    // total solids fraction marking the granular shock front (0: not tracked)
+  double contact_alpha = 5e-5;         // at or below it a cell inside the granular shock is in the cavity
+  double blast_center[3] = {0, 0, 0};  // where the shock and contact rays start
+  std::vector<double> blast_rays;      // 2D: ray directions [degrees from +x towards +y]
+  bool ejecta = false;                 // 2D: track the ejecta front above surface_height
+  double surface_height = 0;
   bool lifting = false;      // write lifting-height CSVs with each snapshot
   double lifting_layer_top = 0, lifting_shock_fraction = 0.05;
 };

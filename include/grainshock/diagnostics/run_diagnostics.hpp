@@ -5,19 +5,17 @@
 // (binN.u_mean) and cloud edges along x where alpha exceeds a threshold
 // (binN.x_min, binN.x_max; NaN while the bin is nowhere above it). With a
 // granular-shock threshold (output.shock_alpha > 0) also the granular shock
-// radius (the largest x, the radius on curvilinear meshes, where the total
-// solids fraction exceeds it: the front of the compacted region) and the
-// contact radius (the smallest x where the total exceeds output.edge_alpha:
-// where the driving gas first meets the particles, thesis Sec. 6.2.2). With
-// output.lifting, per bin its mass above the layer top (binN.lifted_mass),
-// and where bins are marked coal or rock the total incombustible content of
-// that lifted dust, tic_lifted = rock / (rock + coal) (thesis Sec. 5.4.3;
-// NaN while nothing marked is lifted).
+// radius and the contact radius along rays from output.blast_center
+// (diagnostics/blast_rays.hpp; in 1D the one ray along +x, the radius on
+// curvilinear meshes), and with output.surface_height the ejecta front above
+// it. With output.lifting, per bin its mass above the layer top
+// (binN.lifted_mass), and where bins are marked coal or rock the total
+// incombustible content of that lifted dust, tic_lifted = rock / (rock +
+// coal) (thesis Sec. 5.4.3; NaN while nothing marked is lifted).
 #include <Kokkos_Core.hpp>
 #include <string>
 #include <vector>
 
-#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/state/fields.hpp"
 #include "grainshock/state/variables.hpp"
@@ -27,29 +25,23 @@ namespace grainshock {
 class Simulation;
 
 // One reduction: value[0..ncomp) sums of U*vol, then per bin its kinetic
-// energy sum, then per bin (-x_min, x_max) as maxima, then the granular
-// shock x and -(contact x) as maxima.
+// energy sum, then per bin (-x_min, x_max) as maxima.
 struct MixtureDiagnosticsKernel {
   using value_type = double[];
   using size_type = int;
   FieldView U, W;
   BlockGeometry geom;
   VariableLayout vars;
-  double edge_alpha, shock_alpha;
+  double edge_alpha;
   int value_count;
 
   KOKKOS_INLINE_FUNCTION int kinetic(int l) const { return vars.num_conserved() + l; }
   KOKKOS_INLINE_FUNCTION int edge(int l) const { return vars.num_conserved() + vars.nbins + 2 * l; }
-  KOKKOS_INLINE_FUNCTION int front() const { return edge(vars.nbins); }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, value_type v) const {
     const double vol = geom.cell_volume(b, i);
     for (int c = 0; c < vars.num_conserved(); ++c) v[c] += U(b, c, k, j, i) * vol;
     const double x = geom.center(b, 0, i);
-    double alpha_total = 0;
-    for (int l = 0; l < vars.nbins; ++l) alpha_total += W(b, vars.prim_alpha(l), k, j, i);
-    if (vars.nbins > 0 && alpha_total > shock_alpha && x > v[front()]) v[front()] = x;
-    if (vars.nbins > 0 && alpha_total > edge_alpha && -x > v[front() + 1]) v[front() + 1] = -x;
     for (int l = 0; l < vars.nbins; ++l) {
       const double arho = U(b, vars.bin_density(l), k, j, i);
       if (arho > 0.0) {
