@@ -12,6 +12,7 @@ add_library(grainshock_lib STATIC
   driver/memory_estimate.cpp
   driver/refinement.cpp
   driver/run_loop.cpp
+  driver/force_budget.cpp
   driver/stall_detector.cpp
   driver/simulation.cpp
   io/checkpoint.cpp

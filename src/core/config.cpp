@@ -824,6 +824,12 @@ RunConfig make_run_config(Deck& deck) {
     cfg.output.lifting_shock_fraction = deck.real("output.lifting.shock_fraction");
   }
   read_blast_diagnostics(deck, cfg);
+  cfg.output.force_budget = deck.boolean("output.force_budget");
+  if (cfg.output.force_budget && cfg.granular.bins.n == 0)
+    deck.fail("output.force_budget", "needs particle bins (granular.bins): it is the bins' force budget");
+  if (cfg.output.force_budget && cfg.species.n > 1)
+    deck.fail("output.force_budget", "is not available with several gases (gas.species) yet: the drag rates would "
+                                     "take one gas's viscosity");
   check_output_name(deck, "problem.name", cfg.name);
   if (cfg.output.basename != cfg.name) check_output_name(deck, "output.basename", cfg.output.basename);
   check_output_dir(deck, cfg.output.dir);

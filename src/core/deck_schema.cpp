@@ -295,6 +295,9 @@ std::vector<KeySpec> build_schema() {
   s.real("output.lifting.layer_top", "", -1e300, 1e300, "initial top of the dust layer along y [m]").required = true;
   s.real("output.lifting.shock_fraction", "0.05", 0, 1e3,
          "the gas shock is the largest x where p exceeds the initial background pressure by this fraction");
+  s.boolean("output.force_budget", "false",
+            "snapshots gain each bin's acceleration from drag, lift, archimedes (the gas pressure gradient), stress "
+            "(intergranular), hindrance (bin-bin drag) and gravity: binN.accel_TERM_x (_y, _z); needs bins and one gas");
   s.real("output.checkpoint_dt", "0", 0, 1e300,
          "simulated time between checkpoints [s] (0: none; SIGINT/SIGTERM and problem.wall_time always write one)");
   s.integer("output.checkpoint_every", "0", 0, 1e15, "steps between checkpoints (0: none)");

@@ -94,6 +94,7 @@ Simulation::Simulation(const RunConfig& config)
   layout_.dim = config_.grid.dim;
   layout_.nbins = config_.granular.bins.n;
   layout_.nspecies = config_.species.n;
+  layout_.force_budget = config_.output.force_budget && layout_.nbins > 0;
   model_ = make_granular_model(config_.granular);
   sources_ = make_source_model(config_.granular);
   fields_.allocate(mesh_.grid(), layout_, config_.integrator == Integrator::Rk4);

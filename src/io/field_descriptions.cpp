@@ -50,6 +50,20 @@ Described describe_field(const std::string& name) {
     return {"1", "mass fraction of gas species " + name.substr(6)};
   if (name == "gas.gamma") return {"1", "ratio of specific heats of the local gas mixture"};
   const auto [b, key] = split_bin(name);
+  static const std::map<std::string, std::string> force_terms = {
+      {"drag", "gas-particle drag K (v_g - v)"},
+      {"lift", "Magnus lift"},
+      {"archimedes", "the gas pressure gradient, -alpha grad p"},
+      {"stress", "intergranular stress (the bin's collisional and frictional pressure)"},
+      {"hindrance", "bin-bin drag (particle hindrance) sum_m K_lm (v_m - v)"},
+      {"gravity", "gravity"},
+  };
+  if (!b.empty() && key.rfind("accel_", 0) == 0 && key.size() > 8 && key[key.size() - 2] == '_') {
+    const auto term = force_terms.find(key.substr(6, key.size() - 8));
+    if (term != force_terms.end())
+      return {"m/s^2", b + ": acceleration of the bin's grains from " + term->second + ", " +
+                           key.substr(key.size() - 1) + " component (output.force_budget; 0 where the bin is absent)"};
+  }
   const auto& table = b.empty() ? gas : bin;
   const auto it = table.find(key);
   if (it == table.end()) throw std::invalid_argument("no description of output field '" + name + "'");

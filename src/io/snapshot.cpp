@@ -1,5 +1,6 @@
 #include "grainshock/io/snapshot.hpp"
 
+#include "grainshock/diagnostics/force_budget.hpp"
 #include "grainshock/parallel/communicator.hpp"
 
 namespace grainshock {
@@ -24,6 +25,34 @@ std::vector<std::string> snapshot_field_names(const VariableLayout& v, const std
   if (v.nbins > 0) names.push_back("solid.alpha_total");
   return names;
 }
+
+namespace {
+
+// binN.accel_TERM_AXIS for every bin, term and axis (diagnostics/force_budget.hpp).
+void append_force_budget(Simulation& sim, Snapshot& s) {
+  const VariableLayout& v = sim.layout();
+  const BlockGrid& g = sim.grid();
+  const auto B = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.force_budget());
+  const char* axes[3] = {"x", "y", "z"};
+  const size_t per_block = static_cast<size_t>(g.cells[0]) * g.cells[1] * g.cells[2];
+  const int gx = g.ghosts(0), gy = g.ghosts(1), gz = g.ghosts(2);
+  for (int l = 0; l < v.nbins; ++l)
+    for (int t = 0; t < kForceTerms; ++t)
+      for (int d = 0; d < v.dim; ++d) {
+        s.names.push_back("bin" + std::to_string(l + 1) + ".accel_" + force_term_name(t) + "_" + axes[d]);
+        std::vector<double> values(per_block * g.num_blocks());
+        const int c = force_budget_component(t, l, d, v);
+        for (int b = 0; b < g.num_blocks(); ++b)
+          for (int k = 0; k < g.cells[2]; ++k)
+            for (int j = 0; j < g.cells[1]; ++j)
+              for (int i = 0; i < g.cells[0]; ++i)
+                values[b * per_block + (static_cast<size_t>(k) * g.cells[1] + j) * g.cells[0] + i] =
+                    B(b, c, k + gz, j + gy, i + gx);
+        s.values.push_back(std::move(values));
+      }
+}
+
+}  // namespace
 
 Snapshot take_snapshot(Simulation& sim) {
   sim.update_primitives();
@@ -80,6 +109,7 @@ Snapshot take_snapshot(Simulation& sim) {
           }
           if (granular) s.values[f++][o] = alpha_total;
         }
+  if (sim.layout().force_budget) append_force_budget(sim, s);
   s.grid.nblocks = sim.mesh().num_global_blocks();
   s.grid.nhalo = 0;
   s.boxes = sim.mesh().boxes();

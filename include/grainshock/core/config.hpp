@@ -35,6 +35,7 @@ struct OutputConfig {
   bool ejecta = false;                 // 2D: track the ejecta front above surface_height
   double surface_height = 0;
   bool lifting = false;      // write lifting-height CSVs with each snapshot
+  bool force_budget = false;  // snapshots gain each bin's acceleration per momentum term
   double lifting_layer_top = 0, lifting_shock_fraction = 0.05;
 };
 

@@ -71,6 +71,12 @@ class Simulation {
   // Rebuilds the mesh as `tree` (a restart) and sizes the fields for it.
   void set_tree(const BlockTree& tree);
 
+  // With output.force_budget: the acceleration each momentum term gives
+  // every bin in the current state, interior cells, components as
+  // force_budget_component (diagnostics/force_budget.hpp). Uses the step's
+  // scratch fields (fluxes, face quantities, dU): call between steps.
+  FieldView force_budget();
+
   // A host copy of this rank's blocks of U (block, component, k, j, i), ghosts included.
   std::vector<double> conserved_copy() const;
   // Continues from a saved state: U as conserved_copy() gave it, the time,

@@ -17,6 +17,7 @@ struct VariableLayout {
   int dim = 1;
   int nbins = 0;
   int nspecies = 1;  // gas species; one gas adds no component
+  bool force_budget = false;  // face quantities for the force budget (output.force_budget)
 
   KOKKOS_INLINE_FUNCTION bool multigas() const { return nspecies > 1; }
 
@@ -73,7 +74,14 @@ struct VariableLayout {
   KOKKOS_INLINE_FUNCTION int face_dense_volume_flux() const { return 3; }
   KOKKOS_INLINE_FUNCTION int face_bin_velocity(int l) const { return 4 + l; }
   KOKKOS_INLINE_FUNCTION int face_gas_volume_flux() const { return nbins > 0 ? 4 + nbins : 0; }
-  KOKKOS_INLINE_FUNCTION int num_face() const { return (nbins > 0 ? 4 + nbins : 0) + (nspecies > 1 ? 1 : 0); }
+  // With output.force_budget only: each bin's intergranular-stress part of
+  // its normal momentum flux (diagnostics/force_budget.hpp).
+  KOKKOS_INLINE_FUNCTION int face_bin_pressure(int l) const {
+    return (nbins > 0 ? 4 + nbins : 0) + (nspecies > 1 ? 1 : 0) + l;
+  }
+  KOKKOS_INLINE_FUNCTION int num_face() const {
+    return (nbins > 0 ? 4 + nbins : 0) + (nspecies > 1 ? 1 : 0) + (force_budget ? nbins : 0);
+  }
   // Whether the run needs the face quantities A at all.
   KOKKOS_INLINE_FUNCTION bool needs_face_quantities() const { return nbins > 0 || nspecies > 1; }
 

@@ -256,7 +256,9 @@ struct GranularFaceFlux {
       // both cells, so momentum stays conserved.
       const double a_min = fmin(W(b, vars.prim_alpha(l), k - dk, j - dj, i - di), W(b, vars.prim_alpha(l), k, j, i));
       const double a_fs = model.free_surface_alpha;
-      if (a_min < a_fs) f.momentum[DIR] -= (1.0 - fmax(a_min, 0.0) / a_fs) * f.p_face;
+      const double surface_share = a_min < a_fs ? fmax(a_min, 0.0) / a_fs : 1.0;
+      if (a_min < a_fs) f.momentum[DIR] -= (1.0 - surface_share) * f.p_face;
+      if (vars.force_budget) A(b, vars.face_bin_pressure(l), k, j, i) = surface_share * f.p_face;
       F(b, vars.bin_density(l), k, j, i) = f.mass;
       for (int d = 0; d < vars.dim; ++d) F(b, vars.bin_momentum(l, d), k, j, i) = f.momentum[d];
       F(b, vars.bin_pte(l), k, j, i) = f.pte;
