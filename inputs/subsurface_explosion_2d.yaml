@@ -23,9 +23,9 @@
 # the surface on the axis above alpha 0.01). Fit R ~ t^n:
 #   tools/fit_power_law output/subsurface_explosion_2d/history.csv --column granular_shock_radius_-45deg --t-min 0.02 --t-max 0.08
 #
-# Measured on this 2-core VM (2 threads): 11 500 steps to 0.2 s in about
-# 6.5 min, 5 000-13 000 cells. The granular shock is 18 % farther along the
-# axis than at 45 degrees at 4 ms (the charge is painted on cells: a short
+# Measured on this 2-core VM (2 threads): 11 600 steps to 0.2 s in about
+# 7.5 min (10 min with a build running beside it), 5 000-13 600 cells, 170 MB.
+# The granular shock is 18 % farther along the axis than at 45 degrees at 4 ms (the charge is painted on cells: a short
 # cylinder, not a sphere), 4 % at 0.1 s, 2 % at 0.19 s; its exponent over
 # 20-80 ms is 0.365 at -45 and 0 degrees, 0.334 down the axis, against
 # 0.362 of the 1D spherical run of the same charge and cells. The shock
