@@ -36,6 +36,18 @@ def bin_count(f):
     return n
 
 
+def bin_names(f, nbins):
+    """The deck's bin names (/bins/names, newline-separated), or bin1, bin2, ..."""
+    try:
+        raw = f["bins"]["names"][()]
+        names = (raw.decode("utf-8", "replace") if isinstance(raw, bytes) else str(raw)).split("\n")
+        if len(names) == nbins:
+            return names
+    except (KeyError, TypeError, ValueError):
+        pass
+    return ["bin%d" % (b + 1) for b in range(nbins)]
+
+
 def vertical_profile(f, path, x, y_max, fields):
     """Heights and the values of each field along the vertical line at x."""
     mesh = read_mesh(f)
@@ -88,6 +100,7 @@ def main(argv=None):
             fields += ["bin%d.alpha" % b for b in bins]
             y, values = vertical_profile(f, args.file, args.x, args.y_max, fields)
             t = float(np.asarray(f.attrs.get("time", np.nan)).ravel()[0])
+            names = bin_names(f, nbins)
         if args.print:
             sys.stdout.write("bin,term,y,acceleration\n")
             for b in bins:
@@ -115,7 +128,7 @@ def main(argv=None):
                 ax.plot(a, y, lw=1.0, label=term)
             ax.plot(total, y, "k--", lw=1.2, label="sum")
             ax.set_xscale("symlog", linthresh=1.0)
-            ax.set_title("bin %d at x = %g m, t = %.4g s" % (b, args.x, t), fontsize="small")
+            ax.set_title("bin %d (%s) at x = %g m, t = %.4g s" % (b, names[b - 1], args.x, t), fontsize="small")
             ax.set_xlabel("acceleration, %s [m/s^2]" % args.component)
             ax.grid(True, alpha=0.3)
         axs[0, 0].set_ylabel("y [m]")
