@@ -148,7 +148,7 @@ double power_law_exponent(const std::vector<double>& t, const std::vector<double
 // against 0.379). The sphericity bounds come from the charge itself,
 // painted on cells as a cylinder two cells wide and four high (the shock
 // 18 % farther along the axis at 4 ms in the deck's run): the axis bounds
-// (measured 1.08 at 20 ms, 1.03 at 80 ms) are regression guards; the
+// (measured 1.09 at 20 ms, 1.03 at 80 ms) are regression guards; the
 // midplane must agree with 45 degrees within two cells.
 TEST(ExplosionScenes, SubsurfaceExplosionShockIsNearlySphericalWithThe1DExponent) {
   const std::string deep = "[0.0,17.0]";
