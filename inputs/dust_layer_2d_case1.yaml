@@ -16,12 +16,17 @@
 #   "mesh.cells=[600, 40]" mesh.block_cells=[20,20] mesh.max_level=5 mesh.refine[0].level=5
 # --check: 2.8 million cells at the start, about 4.7 GB; some 4e4 steps of
 # ~3e6 cells, ~1e11 cell updates: about 100 hours on 2 cores at 3.3e5 cell
-# updates/s, i.e. a cluster run (MPI is not in grainshock yet).
+# updates/s, i.e. a cluster run (mpirun -np N; the deck does not change).
 #
 # Known gap (see the closing note of the dust-layer issue): at 1.56 mm the
 # layer edge behind the shock rises by one cell only, where the thesis
 # (Fig. 5.10) shows centimetres; only the dust blown off the layer's front
-# end at the inflow face rises (to 6-14 cm). Not yet understood.
+# end at the inflow face rises (to 6-14 cm). Not yet understood. A first
+# look with output.force_budget=true (README, docs/images/force_budget_case1.png):
+# at 2.5 ms, 13 and 28 cm behind the shock, lift raises the top cell's 80 um
+# grains by 1.3-1.5e3 m/s^2, while the intergranular stress, which the
+# thesis finds pulling grains up behind the reflected compaction wave, stays
+# below 300 m/s^2.
 #
 # Variants (overrides):
 #   case II (Table 5.5):        granular.bins[0].diameter=120e-6
@@ -30,9 +35,9 @@
 #                                (case II: granular.bins[1].density=3000)
 #   zero granular temperature (Fig. 5.19): granular.terms.pte=false
 #   lift coefficient (Fig. 5.21):          granular.lift_coefficient=0.25 (or granular.terms.lift=false)
-# The ends are zero-gradient (outflow) and an inflow of the post-shock state,
-# not the thesis' non-reflecting ones (not in grainshock yet); the shock
-# stays well clear of the right end.
+# The ends are zero-gradient (outflow) and an inflow of the post-shock state;
+# boundary.x_upper=nonreflecting gives the thesis' kind (docs/model.md,
+# "Non-reflecting boundaries"); the shock stays well clear of the right end.
 problem:
   name: dust_layer_case1
   t_end: 4.4e-3
