@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Test of tools/plot_force_budget.py (thesis Fig. 5.13-5.14 style) on the
 # first snapshot of a short run of inputs/dust_layer_2d_case1.yaml with
-# output.force_budget (48 x 16 root cells, its 2 levels, 10 steps): the profile at x = 0.05 m (in
-# the shocked gas over the layer) has gravity -9.81 in the layer and 0 above
-# it, drag where the gas moves over the grains, a sum per bin; bad requests
-# exit 2 with one line.
+# output.force_budget (48 x 16 root cells, its 2 levels, 10 steps): the
+# profile at x = 0.05 m (in the shocked gas over the layer) has gravity
+# -9.81 in the layer and 0 above it, and per bin a sum of its terms; bad
+# requests exit 2 with one line.
 # Usage: bash tests/tools/test_plot_force_budget.sh [GRAINSHOCK_BINARY]
 set -u
 
@@ -16,21 +16,6 @@ tmp="$(mktemp -d "${TMPDIR:-/tmp}/gs_force_budget_test.XXXXXX")"
 trap 'rm -rf "$tmp"' EXIT
 
 . "$root/tests/support/tally.sh"
-
-expect_error() {
-  local name="$1" want="$2"; shift 2
-  local rc
-  "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
-  if [ "$rc" -ne 2 ]; then
-    fail "$name: exit status $rc, expected 2 (stderr: $(cat "$tmp/err"))"
-  elif ! grep -qF -- "$want" "$tmp/err"; then
-    fail "$name: stderr does not mention '$want': $(cat "$tmp/err")"
-  elif [ "$(wc -l <"$tmp/err")" -ne 1 ]; then
-    fail "$name: expected a one-line message, got: $(cat "$tmp/err")"
-  else
-    pass "$name (exit 2: $(cat "$tmp/err"))"
-  fi
-}
 
 run="$tmp/run"
 if "$bin" "$root/inputs/dust_layer_2d_case1.yaml" output.dir="$run" mesh.cells=[48,16] problem.max_steps=10 output.force_budget=true >"$tmp/run.log" 2>&1; then
@@ -45,11 +30,7 @@ if "$py" "$tool" "$first" --x 0.05 --out "$tmp/budget.png" --print >"$tmp/budget
 else
   fail "plot_force_budget failed: $(cat "$tmp/err")"
 fi
-if [ -s "$tmp/budget.png" ] && [ "$(head -c 8 "$tmp/budget.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then
-  pass "PNG written"
-else
-  fail "no PNG"
-fi
+expect_png "PNG written" "$tmp/budget.png"
 # Finest cells of 3.125 mm: the layer (top 12.7 mm) holds the first four.
 "$py" - "$tmp/budget.csv" <<'PY' && pass "gravity, drag and the sum in the table" || fail "table check failed"
 import csv, sys

@@ -14,31 +14,6 @@ trap 'rm -rf "$tmp"' EXIT
 
 . "$root/tests/support/tally.sh"
 
-# expect_png NAME FILE: file exists, is non-empty and starts with the PNG signature
-expect_png() {
-  if [ -s "$2" ] && [ "$(head -c 8 "$2" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then
-    pass "$1 ($(wc -c <"$2") bytes)"
-  else
-    fail "$1: $2 missing, empty or not a PNG"
-  fi
-}
-
-# expect_error NAME EXPECTED_SUBSTRING CMD...: exit status 2, one-line stderr containing the substring
-expect_error() {
-  local name="$1" want="$2"; shift 2
-  local rc
-  "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
-  if [ "$rc" -ne 2 ]; then
-    fail "$name: exit status $rc, expected 2 (stderr: $(cat "$tmp/err"))"
-  elif ! grep -qF -- "$want" "$tmp/err"; then
-    fail "$name: stderr does not mention '$want': $(cat "$tmp/err")"
-  elif [ "$(wc -l <"$tmp/err")" -ne 1 ]; then
-    fail "$name: expected a one-line message, got: $(cat "$tmp/err")"
-  else
-    pass "$name (exit 2: $(cat "$tmp/err"))"
-  fi
-}
-
 echo "== small run of shock_cloud_1d_case1"
 if [ ! -x "$bin" ]; then
   fail "solver binary $bin not found (pass it as the first argument)"
