@@ -25,6 +25,7 @@
 #include "grainshock/physics/coupling/source_kernel.hpp"
 #include "grainshock/physics/gas/energy_factor_advection.hpp"
 #include "grainshock/physics/gas/gas_kernels.hpp"
+#include "grainshock/physics/gas/one_gas_face_flux.hpp"
 #include "grainshock/physics/gas/hoop_pressure.hpp"
 #include "grainshock/problems/initial_conditions.hpp"
 
@@ -210,10 +211,16 @@ void Simulation::fill_ghosts_and_primitives() {
   } else {
     if (layout_.multigas())
       Kokkos::parallel_for("gas::conserved_to_primitive_multigas", all_cells(g),
-                           gas::ConservedToPrimitive<true>{fields_.U, fields_.W, layout_, config_.eos, config_.species});
+                           gas::MultigasConservedToPrimitive{fields_.U, fields_.W, layout_, config_.species});
+    else if (g.dim == 1)
+      parallel_for_vectorised("gas::conserved_to_primitive", all_cell_range(g),
+                              gas::OneGasConservedToPrimitive<1>{fields_.U, fields_.W, config_.eos});
+    else if (g.dim == 2)
+      parallel_for_vectorised("gas::conserved_to_primitive", all_cell_range(g),
+                              gas::OneGasConservedToPrimitive<2>{fields_.U, fields_.W, config_.eos});
     else
-      Kokkos::parallel_for("gas::conserved_to_primitive", all_cells(g),
-                           gas::ConservedToPrimitive<false>{fields_.U, fields_.W, layout_, config_.eos, config_.species});
+      parallel_for_vectorised("gas::conserved_to_primitive", all_cell_range(g),
+                              gas::OneGasConservedToPrimitive<3>{fields_.U, fields_.W, config_.eos});
   }
   primitives_current_ = true;
   rate_current_ = false;
@@ -246,9 +253,19 @@ double Simulation::max_signal_rate() {
   update_primitives();
   if (rate_current_) return signal_rate_;
   double rate = 0;
-  Kokkos::parallel_reduce("numerics::max_signal_rate", interior_cells(mesh_.grid()),
-                          MaxSignalRate{fields_.W, fields_.C, layout_, mesh_.geometry(), config_.eos, model_.dense},
-                          Kokkos::Max<double>(rate));
+  const CellRange interior = interior_range(mesh_.grid());
+  if (!granular() && !layout_.multigas()) {
+    const int dim = mesh_.grid().dim;
+    const auto& W = fields_.W;
+    const auto& geom = mesh_.geometry();
+    if (dim == 1) rate = parallel_max_vectorised("numerics::max_signal_rate", interior, OneGasSignalRate<1>{W, geom, config_.eos});
+    if (dim == 2) rate = parallel_max_vectorised("numerics::max_signal_rate", interior, OneGasSignalRate<2>{W, geom, config_.eos});
+    if (dim == 3) rate = parallel_max_vectorised("numerics::max_signal_rate", interior, OneGasSignalRate<3>{W, geom, config_.eos});
+  } else {
+    Kokkos::parallel_reduce("numerics::max_signal_rate", cell_policy(interior),
+                            MaxSignalRate{fields_.W, fields_.C, layout_, mesh_.geometry(), config_.eos, model_.dense},
+                            Kokkos::Max<double>(rate));
+  }
   // A NaN rate has no place in a maximum over ranks (MPI_MAX leaves it
   // undefined, and ranks could then disagree): it is non-physical.
   if (!(rate < kNonPhysicalRate)) rate = kNonPhysicalRate;
@@ -321,9 +338,8 @@ void Simulation::face_fluxes() {
                            gas::GasFaceFlux<DIR, false, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
                                                               c.muscl, c.reconstruction});
     else
-      Kokkos::parallel_for(gas_names[DIR], faces,
-                           gas::GasFaceFlux<DIR>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos, c.muscl,
-                                                 c.reconstruction});
+      gas::OneGasFaceFluxLauncher<DIR, false>(fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos)(
+          gas_names[DIR], interior_face_range(mesh_.grid(), DIR), c.reconstruction, c.muscl);
     take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
     if (layout_.multigas()) take_fine_face_flux(fields_.A[DIR], mesh_, DIR, "mesh::coarse_fine_face_values");
     return;
@@ -339,9 +355,8 @@ void Simulation::face_fluxes() {
                          gas::GasFaceFlux<DIR, true, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
                                                            c.muscl, c.reconstruction});
   else
-    Kokkos::parallel_for(mix_names[DIR], faces,
-                         gas::GasFaceFlux<DIR, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
-                                                     c.muscl, c.reconstruction});
+    gas::OneGasFaceFluxLauncher<DIR, true>(fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos)(
+        mix_names[DIR], interior_face_range(mesh_.grid(), DIR), c.reconstruction, c.muscl);
   take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
   take_fine_face_flux(fields_.A[DIR], mesh_, DIR, "mesh::coarse_fine_face_values");
 }
@@ -357,11 +372,11 @@ void Simulation::compute_rhs() {
   const int nc = layout_.num_conserved();
   const auto& F = fields_.flux;
   if (curved)
-    Kokkos::parallel_for("numerics::flux_divergence_curvilinear", interior,
-                         FluxDivergence<true>{F[0], F[1], F[2], fields_.dU, g, mesh_.geometry(), nc});
+    parallel_for_components("numerics::flux_divergence_curvilinear", interior_range(g), nc,
+                            FluxDivergence<true>{F[0], F[1], F[2], fields_.dU, g, mesh_.geometry(), nc});
   else
-    Kokkos::parallel_for("numerics::flux_divergence", interior,
-                         FluxDivergence<false>{F[0], F[1], F[2], fields_.dU, g, mesh_.geometry(), nc});
+    parallel_for_components("numerics::flux_divergence", interior_range(g), nc,
+                            FluxDivergence<false>{F[0], F[1], F[2], fields_.dU, g, mesh_.geometry(), nc});
   if (curved && !granular())
     Kokkos::parallel_for("gas::hoop_pressure", interior, gas::GasHoopPressure{fields_.W, fields_.dU, layout_, mesh_.geometry()});
   if (granular()) {
@@ -406,7 +421,8 @@ void Simulation::advance(double dt) {
   // into the step's result (the later stages' weights on U), so that
   // clipped_mass is the mass the step added, not the sum over stages.
   auto combine = [&](FieldView out, FieldView x, double a, double b, double c, double kept) {
-    Kokkos::parallel_for("numerics::rk_stage", interior, LinearCombination{out, x, fields_.dU, a, b, c * dt, nc});
+    parallel_for_components("numerics::rk_stage", interior_range(mesh_.grid()), nc,
+                            LinearCombination{out, x, fields_.dU, a, b, c * dt, nc});
     primitives_current_ = false;
     if (granular() && out == fields_.U) {
       double clipped = 0;

@@ -5,6 +5,7 @@
 // which breaks rows apart and costs ~2x); device back ends keep Kokkos'
 // own tiling.
 #include <Kokkos_Core.hpp>
+#include <string>
 #include <type_traits>
 
 #include "grainshock/mesh/block_grid.hpp"
@@ -13,34 +14,193 @@ namespace grainshock {
 
 using CellPolicy = Kokkos::MDRangePolicy<Kokkos::Rank<4, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
 
-inline CellPolicy cell_policy(const int lo[4], const int hi[4]) {
-  using Space = Kokkos::DefaultExecutionSpace;
-  constexpr bool host = std::is_same<Space::memory_space, Kokkos::HostSpace>::value;
-  if (host) return CellPolicy({lo[0], lo[1], lo[2], lo[3]}, {hi[0], hi[1], hi[2], hi[3]}, {1, 1, 1, hi[3] - lo[3]});
+constexpr bool kHostCells = std::is_same<Kokkos::DefaultExecutionSpace::memory_space, Kokkos::HostSpace>::value;
+
+// A (block, k, j, i) box of the storage: [lo, hi).
+struct CellRange {
+  int lo[4], hi[4];
+};
+
+inline CellPolicy cell_policy(const CellRange& r) {
+  const int* lo = r.lo;
+  const int* hi = r.hi;
+  if (kHostCells)
+    return CellPolicy({lo[0], lo[1], lo[2], lo[3]}, {hi[0], hi[1], hi[2], hi[3]}, {1, 1, 1, hi[3] - lo[3]});
   return CellPolicy({lo[0], lo[1], lo[2], lo[3]}, {hi[0], hi[1], hi[2], hi[3]});
 }
 
-// Every cell of every block, ghosts included.
-inline CellPolicy all_cells(const BlockGrid& g) {
-  const int lo[4] = {0, 0, 0, 0};
-  const int hi[4] = {g.num_blocks(), g.extent(2), g.extent(1), g.extent(0)};
-  return cell_policy(lo, hi);
+inline CellPolicy cell_policy(const int lo[4], const int hi[4]) {
+  CellRange r;
+  for (int a = 0; a < 4; ++a) {
+    r.lo[a] = lo[a];
+    r.hi[a] = hi[a];
+  }
+  return cell_policy(r);
 }
+
+// Every cell of every block, ghosts included.
+inline CellRange all_cell_range(const BlockGrid& g) {
+  return CellRange{{0, 0, 0, 0}, {g.num_blocks(), g.extent(2), g.extent(1), g.extent(0)}};
+}
+inline CellPolicy all_cells(const BlockGrid& g) { return cell_policy(all_cell_range(g)); }
 
 // Interior cells of every block; `extra[d]` widens the upper end along d
 // (1 along the normal gives every face of the interior).
-inline CellPolicy interior_cells(const BlockGrid& g, const int extra[3] = nullptr) {
+inline CellRange interior_range(const BlockGrid& g, const int extra[3] = nullptr) {
   const int e0 = extra ? extra[0] : 0, e1 = extra ? extra[1] : 0, e2 = extra ? extra[2] : 0;
-  const int lo[4] = {0, g.ghosts(2), g.ghosts(1), g.ghosts(0)};
-  const int hi[4] = {g.num_blocks(), g.ghosts(2) + g.cells[2] + e2, g.ghosts(1) + g.cells[1] + e1,
-                     g.ghosts(0) + g.cells[0] + e0};
-  return cell_policy(lo, hi);
+  return CellRange{{0, g.ghosts(2), g.ghosts(1), g.ghosts(0)},
+                   {g.num_blocks(), g.ghosts(2) + g.cells[2] + e2, g.ghosts(1) + g.cells[1] + e1,
+                    g.ghosts(0) + g.cells[0] + e0}};
+}
+inline CellPolicy interior_cells(const BlockGrid& g, const int extra[3] = nullptr) {
+  return cell_policy(interior_range(g, extra));
+}
+
+// The ghost cells of every block as 2*dim disjoint slabs: along x the two
+// full-width slabs, along y those within the interior's x range, along z
+// those within its x and y range. Returns the number of slabs.
+inline int ghost_slabs(const BlockGrid& g, CellRange slabs[6]) {
+  int n = 0;
+  for (int d = 0; d < g.dim; ++d)
+    for (int side = 0; side < 2; ++side) {
+      CellRange r = all_cell_range(g);
+      const int a = 3 - d;  // the range's index of direction d
+      r.lo[a] = side ? g.ghosts(d) + g.cells[d] : 0;
+      r.hi[a] = side ? g.extent(d) : g.ghosts(d);
+      for (int e = 0; e < d; ++e) {
+        r.lo[3 - e] = g.ghosts(e);
+        r.hi[3 - e] = g.ghosts(e) + g.cells[e];
+      }
+      slabs[n++] = r;
+    }
+  return n;
 }
 
 // Faces normal to dir of the interior: one more than the cells along dir.
-inline CellPolicy interior_faces(const BlockGrid& g, int dir) {
+inline CellRange interior_face_range(const BlockGrid& g, int dir) {
   const int extra[3] = {dir == 0, dir == 1, dir == 2};
-  return interior_cells(g, extra);
+  return interior_range(g, extra);
+}
+inline CellPolicy interior_faces(const BlockGrid& g, int dir) { return cell_policy(interior_face_range(g, dir)); }
+
+// On the host, the rows (b, k, j) of a range in parallel, each an `omp simd`
+// loop over i, so that a functor written per cell runs on the CPU's vector
+// lanes. The functor must write only at its own (b, k, j, i) and may read
+// anything the loop does not write. Each task takes kRowsPerTask rows with
+// one local copy of the functor: in a local its views' pointers and strides
+// stay in registers (a store through a double* could otherwise change them,
+// and the vectoriser gives up), and a View copy costs ~30 ns, too much for
+// every 32-cell row.
+constexpr int kRowsPerTask = 8;
+
+#if defined(_OPENMP)
+#define GS_VECTOR_LOOP _Pragma("omp simd")
+#else
+#define GS_VECTOR_LOOP _Pragma("GCC ivdep")
+#endif
+
+template <class F>
+struct VectorisedRows {
+  F f;
+  int jlo, jhi, ilo, ihi;
+  void operator()(const int b, const int k, const int task) const {
+    const F local = f;
+    const int j_end = jlo + (task + 1) * kRowsPerTask < jhi ? jlo + (task + 1) * kRowsPerTask : jhi;
+    for (int j = jlo + task * kRowsPerTask; j < j_end; ++j) {
+      GS_VECTOR_LOOP
+      for (int i = ilo; i < ihi; ++i) local(b, k, j, i);
+    }
+  }
+};
+
+inline int row_tasks(const CellRange& r) { return (r.hi[2] - r.lo[2] + kRowsPerTask - 1) / kRowsPerTask; }
+
+// `f` over every cell of `r`: vectorised rows on the host, Kokkos' own
+// tiling on devices.
+template <class F>
+void parallel_for_vectorised(const std::string& name, const CellRange& r, const F& f) {
+  if constexpr (kHostCells) {
+    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
+    Kokkos::parallel_for(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
+                         VectorisedRows<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
+  } else {
+    Kokkos::parallel_for(name, cell_policy(r), f);
+  }
+}
+
+// The largest f(b, k, j, i) over `r` (f returns a double), vectorised rows
+// on the host; 0 for an empty range.
+template <class F>
+struct VectorisedRowMax {
+  F f;
+  int jlo, jhi, ilo, ihi;
+  void operator()(const int b, const int k, const int task, double& m) const {
+    const F local = f;
+    const int j_end = jlo + (task + 1) * kRowsPerTask < jhi ? jlo + (task + 1) * kRowsPerTask : jhi;
+    double most = m;
+    for (int j = jlo + task * kRowsPerTask; j < j_end; ++j) {
+#if defined(_OPENMP)
+#pragma omp simd reduction(max : most)
+#endif
+      for (int i = ilo; i < ihi; ++i) {
+        const double v = local(b, k, j, i);
+        most = v > most ? v : most;
+      }
+    }
+    m = most;
+  }
+};
+
+template <class F>
+struct CellMax {
+  F f;
+  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i, double& m) const {
+    const double v = f(b, k, j, i);
+    if (v > m) m = v;
+  }
+};
+
+template <class F>
+double parallel_max_vectorised(const std::string& name, const CellRange& r, const F& f) {
+  double most = 0;
+  if constexpr (kHostCells) {
+    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
+    Kokkos::parallel_reduce(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
+                            VectorisedRowMax<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]}, Kokkos::Max<double>(most));
+  } else {
+    Kokkos::parallel_reduce(name, cell_policy(r), CellMax<F>{f}, Kokkos::Max<double>(most));
+  }
+  return most;
+}
+
+// The same for a functor f(b, c, k, j, i) of one component c < ncomp: the
+// rows (b, c, k, j) in parallel.
+template <class F>
+struct VectorisedComponentRows {
+  F f;
+  int jlo, jhi, ilo, ihi;
+  void operator()(const int b, const int c, const int k, const int task) const {
+    const F local = f;
+    const int j_end = jlo + (task + 1) * kRowsPerTask < jhi ? jlo + (task + 1) * kRowsPerTask : jhi;
+    for (int j = jlo + task * kRowsPerTask; j < j_end; ++j) {
+      GS_VECTOR_LOOP
+      for (int i = ilo; i < ihi; ++i) local(b, c, k, j, i);
+    }
+  }
+};
+
+template <class F>
+void parallel_for_components(const std::string& name, const CellRange& r, const int ncomp, const F& f) {
+  if constexpr (kHostCells) {
+    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<4, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
+    Kokkos::parallel_for(name,
+                         Tasks({r.lo[0], 0, r.lo[1], 0}, {r.hi[0], ncomp, r.hi[1], row_tasks(r)}, {1, 1, 1, 1}),
+                         VectorisedComponentRows<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
+  } else {
+    using Cells = Kokkos::MDRangePolicy<Kokkos::Rank<5, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
+    Kokkos::parallel_for(name, Cells({r.lo[0], 0, r.lo[1], r.lo[2], r.lo[3]}, {r.hi[0], ncomp, r.hi[1], r.hi[2], r.hi[3]}),
+                         f);
+  }
 }
 
 }  // namespace grainshock

@@ -197,11 +197,13 @@ void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules
   exchange(mesh.exchange().interiors, U, kTagInteriors);
   FillGhostCells<Admissible> fill{U, g, mesh.boundary(), rules, mesh.geometry(), mesh.neighbors(),
                                   static_cast<int>(U.extent(1)), false, admissible};
-  Kokkos::parallel_for("mesh::fill_ghost_cells", all_cells(g), fill);
+  CellRange slabs[6];
+  const int nslabs = ghost_slabs(g, slabs);
+  for (int s = 0; s < nslabs; ++s) Kokkos::parallel_for("mesh::fill_ghost_cells", cell_policy(slabs[s]), fill);
   if (!mesh.multilevel()) return;
   exchange(mesh.exchange().coarse_blocks, U, kTagCoarseBlocks);
   fill.prolong_pass = true;
-  Kokkos::parallel_for("mesh::prolong_ghost_cells", all_cells(g), fill);
+  for (int s = 0; s < nslabs; ++s) Kokkos::parallel_for("mesh::prolong_ghost_cells", cell_policy(slabs[s]), fill);
 }
 
 void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules);

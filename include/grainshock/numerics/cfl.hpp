@@ -58,4 +58,27 @@ struct MaxSignalRate {
   }
 };
 
+// One gas, no bins: the same rate (and the same admissibility test, of rho,
+// p and the velocity) with a fixed dimension and no branches, so that a
+// row of cells reduces on the CPU's vector lanes (parallel_max_vectorised).
+template <int DIM>
+struct OneGasSignalRate {
+  FieldView W;
+  BlockGeometry geom;
+  gas::IdealGas eos;
+
+  KOKKOS_FORCEINLINE_FUNCTION double operator()(const int b, const int k, const int j, const int i) const {
+    const double rho = row_of(W, b, 0, k, j)[i], p = row_of(W, b, DIM + 1, k, j)[i];
+    bool admissible = rho > 0.0 && p > 0.0 && finite_number(rho) && finite_number(p);
+    const double c = eos.sound_speed(rho > 0.0 ? rho : 1.0, p > 0.0 ? p : 1.0);
+    double r = 0;
+    for (int d = 0; d < DIM; ++d) {
+      const double u = row_of(W, b, 1 + d, k, j)[i];
+      admissible = admissible && finite_number(u);
+      r += ((u < 0.0 ? -u : u) + c) / geom.dx(b, d);
+    }
+    return admissible && r < kNonPhysicalRate ? r : kNonPhysicalRate;
+  }
+};
+
 }  // namespace grainshock

@@ -19,23 +19,29 @@ struct FluxDivergence {
   BlockGeometry geom;
   int ncomp;
 
+  // One component (parallel_for_components vectorises its rows).
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int b, const int c, const int k, const int j, const int i) const {
+    const double* f0 = row_of(F0, b, c, k, j);
+    double r;
+    if constexpr (CURVILINEAR) {
+      const double* area = &geom.r_face_area(b, 0);
+      r = -(area[i + 1] * f0[i + 1] - area[i] * f0[i]) * (&geom.inv_radial_volume(b, 0))[i];
+    } else {
+      r = -(f0[i + 1] - f0[i]) * (1.0 / geom.dx(b, 0));
+    }
+    if (grid.dim > 1) {
+      const double* f1 = row_of(F1, b, c, k, j);
+      r -= (f1[i + neighbour_stride(F1, 1)] - f1[i]) * (1.0 / geom.dx(b, 1));
+    }
+    if (grid.dim > 2) {
+      const double* f2 = row_of(F2, b, c, k, j);
+      r -= (f2[i + neighbour_stride(F2, 2)] - f2[i]) * (1.0 / geom.dx(b, 2));
+    }
+    row_of(dU, b, c, k, j)[i] = r;
+  }
+  // Every component of a cell.
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    const double inv_dx = 1.0 / geom.dx(b, 0);
-    const double inv_dy = 1.0 / geom.dx(b, 1);
-    const double inv_dz = 1.0 / geom.dx(b, 2);
-    double a_lo = 1.0, a_hi = 1.0, inv_v = inv_dx;
-    if (CURVILINEAR) {
-      a_lo = geom.r_face_area(b, i);
-      a_hi = geom.r_face_area(b, i + 1);
-      inv_v = geom.inv_radial_volume(b, i);
-    }
-    for (int c = 0; c < ncomp; ++c) {
-      double r = CURVILINEAR ? -(a_hi * F0(b, c, k, j, i + 1) - a_lo * F0(b, c, k, j, i)) * inv_v
-                             : -(F0(b, c, k, j, i + 1) - F0(b, c, k, j, i)) * inv_dx;
-      if (grid.dim > 1) r -= (F1(b, c, k, j + 1, i) - F1(b, c, k, j, i)) * inv_dy;
-      if (grid.dim > 2) r -= (F2(b, c, k + 1, j, i) - F2(b, c, k, j, i)) * inv_dz;
-      dU(b, c, k, j, i) = r;
-    }
+    for (int c = 0; c < ncomp; ++c) (*this)(b, c, k, j, i);
   }
 };
 

@@ -14,9 +14,13 @@ struct LinearCombination {
   double a, b, c_dt;
   int ncomp;
 
+  // One component (parallel_for_components vectorises its rows).
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int blk, const int c, const int k, const int j, const int i) const {
+    double* o = row_of(out, blk, c, k, j);
+    o[i] = a * row_of(x, blk, c, k, j)[i] + b * o[i] + c_dt * row_of(dU, blk, c, k, j)[i];
+  }
   KOKKOS_INLINE_FUNCTION void operator()(const int blk, const int k, const int j, const int i) const {
-    for (int c = 0; c < ncomp; ++c)
-      out(blk, c, k, j, i) = a * x(blk, c, k, j, i) + b * out(blk, c, k, j, i) + c_dt * dU(blk, c, k, j, i);
+    for (int c = 0; c < ncomp; ++c) (*this)(blk, c, k, j, i);
   }
 };
 

@@ -11,6 +11,19 @@ namespace grainshock {
 
 using FieldView = Kokkos::View<double*****, Kokkos::LayoutRight>;
 
+// The start of row (b, c, k, j): a kernel that indexes it by i alone (and
+// by i +- a stride for its neighbours along j or k) gives GCC's vectoriser
+// the unit-stride form it recognises; View's own five-index form along a
+// row of faces ends in gathers and scatters.
+KOKKOS_FORCEINLINE_FUNCTION double* row_of(const FieldView& v, const int b, const int c, const int k, const int j) {
+  return &v(b, c, k, j, 0);
+}
+
+// The distance in doubles between neighbours along dir (0: i, 1: j, 2: k).
+KOKKOS_FORCEINLINE_FUNCTION long neighbour_stride(const FieldView& v, const int dir) {
+  return dir == 0 ? 1L : dir == 1 ? static_cast<long>(v.stride_3()) : static_cast<long>(v.stride_2());
+}
+
 struct SolutionFields {
   FieldView U;        // conserved state
   FieldView U0;       // state at the start of the step

@@ -13,13 +13,33 @@
 
 namespace grainshock::gas {
 
-// W = (rho, v, p) from U, ghosts included; with several species also the
-// mass fractions and 1/(gamma-1), and p = rho e (gamma-1) with that gamma.
-template <bool MULTIGAS = false>
-struct ConservedToPrimitive {
+// One gas: W = (rho, v, p) from U, ghosts included, with a fixed dimension
+// so that rows vectorise (parallel_for_vectorised).
+template <int DIM>
+struct OneGasConservedToPrimitive {
+  FieldView U, W;
+  IdealGas eos;
+
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
+    const double rho = row_of(U, b, 0, k, j)[i];
+    const double inv_rho = 1.0 / rho;
+    double kinetic = 0;
+    row_of(W, b, 0, k, j)[i] = rho;
+    for (int d = 0; d < DIM; ++d) {
+      const double m = row_of(U, b, 1 + d, k, j)[i];
+      row_of(W, b, 1 + d, k, j)[i] = m * inv_rho;
+      kinetic += 0.5 * m * m * inv_rho;
+    }
+    row_of(W, b, DIM + 1, k, j)[i] = eos.pressure(rho, kinetic, row_of(U, b, DIM + 1, k, j)[i]);
+  }
+};
+
+// Several species: W = (rho, v, p, mass fractions, 1/(gamma-1)) from U,
+// ghosts included, p = rho e (gamma-1) with the cell's gamma. (One gas
+// takes OneGasConservedToPrimitive.)
+struct MultigasConservedToPrimitive {
   FieldView U, W;
   VariableLayout vars;
-  IdealGas eos;
   SpeciesSet species;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
@@ -33,10 +53,7 @@ struct ConservedToPrimitive {
       kinetic += 0.5 * m * m * inv_rho;
     }
     const double E = U(b, vars.gas_energy(), k, j, i);
-    if (MULTIGAS)
-      W(b, vars.prim_pressure(), k, j, i) = (E - kinetic) / multigas_primitives(U, W, vars, species, 1.0, b, k, j, i);
-    else
-      W(b, vars.prim_pressure(), k, j, i) = eos.pressure(rho, kinetic, E);
+    W(b, vars.prim_pressure(), k, j, i) = (E - kinetic) / multigas_primitives(U, W, vars, species, 1.0, b, k, j, i);
   }
 };
 

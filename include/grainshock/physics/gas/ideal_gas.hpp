@@ -11,15 +11,15 @@ struct IdealGas {
   double gamma = 1.4;
   double R = kUniversalGasConstant / 0.0289647;  // specific gas constant, J/(kg K)
 
-  KOKKOS_INLINE_FUNCTION double pressure(double rho, double kinetic_per_volume, double energy_per_volume) const {
+  KOKKOS_FORCEINLINE_FUNCTION double pressure(double rho, double kinetic_per_volume, double energy_per_volume) const {
     return (gamma - 1.0) * (energy_per_volume - kinetic_per_volume);
   }
-  KOKKOS_INLINE_FUNCTION double energy_per_volume(double rho, double v2, double p) const {
+  KOKKOS_FORCEINLINE_FUNCTION double energy_per_volume(double rho, double v2, double p) const {
     return p / (gamma - 1.0) + 0.5 * rho * v2;
   }
-  KOKKOS_INLINE_FUNCTION double sound_speed(double rho, double p) const { return std::sqrt(gamma * p / rho); }
-  KOKKOS_INLINE_FUNCTION double temperature(double rho, double p) const { return p / (rho * R); }
-  KOKKOS_INLINE_FUNCTION double density(double p, double T) const { return p / (R * T); }
+  KOKKOS_FORCEINLINE_FUNCTION double sound_speed(double rho, double p) const { return std::sqrt(gamma * p / rho); }
+  KOKKOS_FORCEINLINE_FUNCTION double temperature(double rho, double p) const { return p / (rho * R); }
+  KOKKOS_FORCEINLINE_FUNCTION double density(double p, double T) const { return p / (R * T); }
 };
 
 // A gas state in primitive variables; velocity in the global frame.

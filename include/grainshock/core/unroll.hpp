@@ -1,0 +1,11 @@
+#pragma once
+// GS_UNROLL before a loop of compile-time trip count: unroll it fully, so
+// that a loop around it (a row of faces) can be vectorised; GCC's vectoriser
+// does not take a loop that still holds inner loops.
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__clang__)
+#define GS_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define GS_UNROLL _Pragma("GCC unroll 16")
+#else
+#define GS_UNROLL
+#endif
