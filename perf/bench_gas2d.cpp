@@ -1,9 +1,10 @@
 // Gas-only 2D cell-update rate: a Kelvin-Helmholtz-like shear layer (smooth,
 // all faces active) at N x N cells, timed over a fixed number of steps after
 // a warm-up. Prints one CSV row: cells,threads,steps,seconds,cell_updates_per_s.
-// usage: bench_gas2d [N=256] [steps=20] [block=32] [--kernel-times] [--species K]
+// usage: bench_gas2d [N=256] [steps=20] [block=32] [--kernel-times] [--species K] [--dim 3]
 // --species K (K >= 2): K ideal gases, the band holding an equal mix of
 // species 2..K and the rest species 1 (the cost of each extra species).
+// --dim 3: the same shear layer on N^3 cells in blocks of block^3.
 #include <Kokkos_Core.hpp>
 
 #include <cstdio>
@@ -27,12 +28,21 @@ int main(int argc, char** argv) {
     const int steps = argc > 2 ? std::stoi(argv[2]) : 20;
     const int block = argc > 3 ? std::stoi(argv[3]) : 32;
     bool per_kernel = false;
-    int species = 1;
+    int species = 1, dim = 2;
     for (int a = 4; a < argc; ++a) {
       const std::string flag = argv[a];
       if (flag == "--kernel-times") per_kernel = true;
       if (flag == "--species" && a + 1 < argc) species = std::stoi(argv[++a]);
+      if (flag == "--dim" && a + 1 < argc) dim = std::stoi(argv[++a]);
     }
+    const std::string N = std::to_string(n), B = std::to_string(block);
+    const std::string mesh =
+        dim == 3 ? "mesh: {dim: 3, cells: [" + N + ", " + N + ", " + N + "], block_cells: [" + B + ", " + B + ", " + B +
+                       "], lower: [0, 0, 0], upper: [1, 1, 1]}\n"
+                 : "mesh: {dim: 2, cells: [" + N + ", " + N + "], block_cells: [" + B + ", " + B +
+                       "], lower: [0, 0], upper: [1, 1]}\n";
+    const std::string z_bc = dim == 3 ? ", z_lower: periodic, z_upper: periodic" : "";
+    const std::string band = dim == 3 ? "lower: [0, 0.25, 0], upper: [1, 0.75, 1]" : "lower: [0, 0.25], upper: [1, 0.75]";
     std::string gas, band_fractions;
     if (species > 1) {
       gas = "gas:\n  default_species: s1\n  species:\n";
@@ -46,19 +56,17 @@ int main(int argc, char** argv) {
       band_fractions += "}";
     }
     const std::string deck_text =
-        "problem: {t_end: 1.0}\n"
-        "mesh: {dim: 2, cells: [" + std::to_string(n) + ", " + std::to_string(n) + "], block_cells: [" +
-        std::to_string(block) + ", " + std::to_string(block) +
-        "], lower: [0, 0], upper: [1, 1]}\n"
-        "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic}\n" + gas +
+        "problem: {t_end: 1.0}\n" + mesh +
+        "boundary: {x_lower: periodic, x_upper: periodic, y_lower: periodic, y_upper: periodic" + z_bc + "}\n" + gas +
         "initial:\n  state: {rho: 1.0, p: 2.5, u: -0.5}\n"
-        "  regions:\n    - {shape: box, lower: [0, 0.25], upper: [1, 0.75], state: {rho: 2.0, p: 2.5, u: 0.5, v: 0.01" +
+        "  regions:\n    - {shape: box, " + band + ", state: {rho: 2.0, p: 2.5, u: 0.5, v: 0.01" +
         band_fractions + "}}\n";
     grainshock::Deck deck = grainshock::Deck::from_string(deck_text, "bench_gas2d");
     grainshock::Simulation sim(grainshock::make_run_config(deck));
     const double sec = grainshock::perf::time_steps(sim, steps, per_kernel);
-    std::printf("%d,%d,%d,%.6f,%.6e\n", n * n, Kokkos::DefaultExecutionSpace::concurrency(), steps, sec,
-                static_cast<double>(n) * n * steps / sec);
+    const long long cells = dim == 3 ? 1LL * n * n * n : 1LL * n * n;
+    std::printf("%lld,%d,%d,%.6f,%.6e\n", cells, Kokkos::DefaultExecutionSpace::concurrency(), steps, sec,
+                static_cast<double>(cells) * steps / sec);
     if (per_kernel) grainshock::perf::print_kernel_times(stdout);
   }
   Kokkos::finalize();

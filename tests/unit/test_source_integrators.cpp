@@ -1163,6 +1163,25 @@ TEST(Robustness, NoReversalForAnyDt) {
 
 // ----------------------------------------------------------------- device --
 
+namespace {
+
+// Both halves of the Strang source step on each cell, in a kernel (a
+// functor, not a lambda in the test body, so that the CUDA build compiles it).
+struct SourceStepOnDevice {
+  Kokkos::View<MixtureCell*> cells;
+  Kokkos::View<BinMaterial*> mats;
+  IdealGas eos;
+  gc::GasTransport tr;
+  gc::SourceSwitches sw;
+  int dim;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    gc::integrate_sources_half(cells(i), mats.data(), eos, tr, sw, dim, 1e-5, true);
+    gc::integrate_sources_half(cells(i), mats.data(), eos, tr, sw, dim, 1e-5, false);
+  }
+};
+
+}  // namespace
+
 // The integrators run inside a Kokkos kernel (device-callable) and give the
 // host result.
 TEST(Device, KernelMatchesHost) {
@@ -1179,14 +1198,7 @@ TEST(Device, KernelMatchesHost) {
   for (int l = 0; l < gg::kMaxBins; ++l) hm(l) = s.mat[l];
   Kokkos::deep_copy(cells, hc);
   Kokkos::deep_copy(mats, hm);
-  const IdealGas eos = s.eos;
-  const gc::GasTransport tr = s.tr;
-  const gc::SourceSwitches sw = s.sw;
-  Kokkos::parallel_for(
-      "sources", n, KOKKOS_LAMBDA(const int i) {
-        gc::integrate_sources_half(cells(i), mats.data(), eos, tr, sw, dim, 1e-5, true);
-        gc::integrate_sources_half(cells(i), mats.data(), eos, tr, sw, dim, 1e-5, false);
-      });
+  Kokkos::parallel_for("sources", n, SourceStepOnDevice{cells, mats, s.eos, s.tr, s.sw, dim});
   Kokkos::fence();
   Kokkos::deep_copy(hc, cells);
   for (int i = 0; i < n; ++i) {

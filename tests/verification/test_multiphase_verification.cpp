@@ -17,6 +17,7 @@
 #include "grainshock/diagnostics/run_diagnostics.hpp"
 #include "grainshock/physics/granular/friction.hpp"
 #include "grainshock/physics/granular/solids_pressure.hpp"
+#include "tests/support/dusty_equilibrium.hpp"
 #include "tests/support/equilibrium_decks.hpp"
 #include "tests/support/run_helpers.hpp"
 
@@ -540,69 +541,6 @@ TEST(MultiphaseConservation, SourceStepConservesEnergyToRoundOff) {
 
 namespace {
 
-struct DustyBin {
-  double alpha, density, cv, diameter;
-};
-
-// Fully relaxed state behind a steady wave (frozen shock + relaxation zone)
-// driven by a piston, in the piston (wall) frame: the mixture arrives at
-// u1 = -U (gas and every bin, T1 common, Theta = 0) and is brought to rest,
-// u2 = 0, with T_g2 = T_p2 = T2 and Theta2 = 0. In the frame of the wave
-// (speed W > 0) the fluxes of gas mass, each bin's mass, mixture momentum
-// and mixture energy are equal on both sides. The model's mixture energy
-// flux is sum_k m_k w (e_k + w^2/2) + p_g w (alpha_g + sum alpha_l) (the
-// -p_g div(sum alpha u) of the gas energy and the -alpha_l grad p_g of the
-// bins add up to the divergence of p_g sum alpha_l u_l), with
-// incompressible grains, e_l = cv_l T, ideal gas h_g = cp T:
-//   bins:   alpha_l2 = alpha_l1 (W + U)/W
-//   gas:    j_g = alpha_g1 rho_1 (W + U) = alpha_g2 rho_2 W
-//   mom.:   p2 - p1 = (j_g + sum_l j_l) U
-//   energy: j_g [cp T1 + (W+U)^2/2] + sum_l j_l [cv_l T1 + p1/rho_l + (W+U)^2/2]
-//         = j_g [cp T2 + W^2/2]     + sum_l j_l [cv_l T2 + p2/rho_l + W^2/2]
-// For a trial W the first three give p2, rho_2 and T2 = p2/(rho_2 R); the
-// energy residual is solved for W by bisection.
-struct DustyEquilibrium {
-  double W = 0, p = 0, rho = 0, T = 0;
-  std::vector<double> alpha;
-};
-
-DustyEquilibrium dusty_equilibrium(double p1, double T1, double U, double R, double gamma,
-                                   const std::vector<DustyBin>& bins) {
-  const double cp = gamma * R / (gamma - 1.0), rho1 = p1 / (R * T1);
-  double ap1 = 0;
-  for (const auto& b : bins) ap1 += b.alpha;
-  auto evaluate = [&](double W, DustyEquilibrium& s) {
-    const double jg = (1.0 - ap1) * rho1 * (W + U);
-    double jp = 0;
-    for (const auto& b : bins) jp += b.alpha * b.density * (W + U);
-    s.W = W;
-    s.p = p1 + (jg + jp) * U;
-    const double ap2 = ap1 * (W + U) / W;
-    s.rho = jg / (W * (1.0 - ap2));
-    s.T = s.p / (s.rho * R);
-    s.alpha.clear();
-    double in = jg * (cp * T1 + 0.5 * (W + U) * (W + U)), out = jg * (cp * s.T + 0.5 * W * W);
-    for (const auto& b : bins) {
-      const double j = b.alpha * b.density * (W + U);
-      s.alpha.push_back(b.alpha * (W + U) / W);
-      in += j * (b.cv * T1 + p1 / b.density + 0.5 * (W + U) * (W + U));
-      out += j * (b.cv * s.T + s.p / b.density + 0.5 * W * W);
-    }
-    return in - out;
-  };
-  DustyEquilibrium s;
-  double lo = 0.05 * U, hi = 20 * U;
-  const double f_lo = evaluate(lo, s);
-  EXPECT_LT(f_lo * evaluate(hi, s), 0.0) << "no bracket for the equilibrium wave speed";
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if ((evaluate(mid, s) < 0) == (f_lo < 0)) lo = mid;
-    else hi = mid;
-  }
-  evaluate(0.5 * (lo + hi), s);
-  return s;
-}
-
 // Mean of a field over cells with x in [x0, x1].
 double window_mean(const gs::Snapshot& s, const std::string& name, double x0, double x1) {
   const auto& v = field_values(s, name);
@@ -636,7 +574,7 @@ double front_position(const gs::Snapshot& s, const std::string& name, double lev
 // wall at x = 0. A frozen gas shock runs into the cloud; behind it drag and
 // heat transfer bring the grains to the gas velocity and temperature; the
 // wave becomes steady (speed W) and leaves the mixture at rest at the
-// equilibrium state (dusty_equilibrium above, derived independently of the
+// equilibrium state (tests/support/dusty_equilibrium.hpp, derived independently of the
 // solver from the conservation laws). All sources on (drag, bin drag, heat,
 // PTE). The plateau [0.06, 0.16] m at t = 1.5 ms lies behind the relaxation
 // zone (the p = (p1+p2)/2 point is at ~0.26 m; velocity and temperature
@@ -660,8 +598,9 @@ TEST(MultiphaseDustyShockRelaxation, PistonDrivenShockReachesEquilibriumState) {
   const double p1 = 67000.0, T1 = 295.0, gamma = 1.4, R = gs::gas::kUniversalGasConstant / 0.0289647;
   const double a1 = std::sqrt(gamma * R * T1), M = 1.4;
   const double U = 2.0 * a1 / (gamma + 1.0) * (M - 1.0 / M);
-  const std::vector<DustyBin> bins = {{2.6e-4, 1300.0, 1000.0, 5e-6}, {1.3e-4, 2500.0, 800.0, 3e-6}};
-  const auto eq = dusty_equilibrium(p1, T1, U, R, gamma, bins);
+  const std::vector<gs::testing::DustyBin> bins = {{2.6e-4, 1300.0, 1000.0, 5e-6}, {1.3e-4, 2500.0, 800.0, 3e-6}};
+  const auto eq = gs::testing::dusty_equilibrium(p1, T1, U, R, gamma, bins);
+  ASSERT_TRUE(eq.bracketed) << "no bracket for the equilibrium wave speed";
   std::string bin_decl, bin_state;
   for (size_t l = 0; l < bins.size(); ++l) {
     char b[200];
