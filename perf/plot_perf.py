@@ -1,4 +1,4 @@
-"""Plots perf/results/{gas2d,granular}.csv to PNGs beside them.
+"""Plots perf/results/{gas,granular}.csv to PNGs beside them.
 usage: tools/gs_python perf/plot_perf.py [results_dir]"""
 import csv
 import os
@@ -17,19 +17,27 @@ def rows(path):
 
 
 def main(d):
-    gas, machine = rows(os.path.join(d, "gas2d.csv"))
-    fig, ax = plt.subplots(figsize=(5, 3.5))
-    for cells in sorted({r["cells"] for r in gas}, key=int):
-        sel = [r for r in gas if r["cells"] == cells]
-        ax.plot([int(r["threads"]) for r in sel], [float(r["median_cell_updates_per_s"]) for r in sel], "o-",
-                label=f"{int(cells) ** 0.5:.0f}$^2$ cells")
-    ax.set_xlabel("OpenMP threads")
+    gas, machine = rows(os.path.join(d, "gas.csv"))
+    cases = list(dict.fromkeys((r["dim"], r["cells"], r["block"], r["threads"]) for r in gas))
+    builds = list(dict.fromkeys(r["build"] for r in gas))
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    width = 0.8 / len(builds)
+    for k, build in enumerate(builds):
+        rate = {(r["dim"], r["cells"], r["block"], r["threads"]): float(r["median_cell_updates_per_s"])
+                for r in gas if r["build"] == build}
+        ax.bar([c + k * width for c in range(len(cases))], [rate.get(c, 0) for c in cases], width, label=build)
+    labels = []
+    for dim, cells, block, threads in cases:
+        n = round(int(cells) ** (1 / int(dim)))
+        labels.append(f"{dim}D {n}, blk {block}\n{threads} thr")
+    ax.set_xticks([c + 0.4 - width / 2 for c in range(len(cases))])
+    ax.set_xticklabels(labels, fontsize=7)
     ax.set_ylabel("cell updates / s")
-    ax.set_title("gas only, 2D HLLC + MUSCL + SSP-RK3", fontsize=9)
-    ax.legend()
+    ax.set_title("gas only, HLLC + MUSCL + SSP-RK3", fontsize=9)
+    ax.legend(fontsize=7)
     fig.text(0.01, 0.01, machine[0] if machine else "", fontsize=6)
-    fig.tight_layout()
-    fig.savefig(os.path.join(d, "gas2d.png"), dpi=120)
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
+    fig.savefig(os.path.join(d, "gas.png"), dpi=120)
 
     gran, machine = rows(os.path.join(d, "granular.csv"))
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.5))
@@ -46,7 +54,7 @@ def main(d):
     fig.text(0.01, 0.01, machine[0] if machine else "", fontsize=6)
     fig.tight_layout()
     fig.savefig(os.path.join(d, "granular.png"), dpi=120)
-    print("wrote", os.path.join(d, "gas2d.png"), os.path.join(d, "granular.png"))
+    print("wrote", os.path.join(d, "gas.png"), os.path.join(d, "granular.png"))
 
 
 if __name__ == "__main__":
