@@ -26,6 +26,7 @@
 #include "grainshock/physics/gas/energy_factor_advection.hpp"
 #include "grainshock/physics/gas/gas_kernels.hpp"
 #include "grainshock/physics/gas/one_gas_face_flux.hpp"
+#include "grainshock/physics/granular/bin_count.hpp"
 #include "grainshock/physics/gas/hoop_pressure.hpp"
 #include "grainshock/problems/initial_conditions.hpp"
 
@@ -206,8 +207,10 @@ void Simulation::fill_ghosts_and_primitives() {
     Kokkos::parallel_for("granular::conserved_to_primitive", all_cells(g),
                          MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins,
                                             config_.species});
-    Kokkos::parallel_for("granular::closures", all_cells(g),
-                         GranularClosures{fields_.W, fields_.C, layout_, model_});
+    with_bin_count(layout_.nbins, [&](auto nb) {
+      Kokkos::parallel_for("granular::closures", all_cells(g),
+                           GranularClosures<decltype(nb)::value>{fields_.W, fields_.C, layout_, model_});
+    });
   } else {
     if (layout_.multigas())
       Kokkos::parallel_for("gas::conserved_to_primitive_multigas", all_cells(g),

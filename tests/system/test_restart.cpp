@@ -105,11 +105,13 @@ TEST(Restart, StoppedAtHalfTimeAndContinuedGivesTheSameFiles) {
 }
 
 // problem.wall_time stops the run cleanly with a checkpoint and says how to
-// go on; going on finishes the run as if it had never stopped.
+// go on; going on finishes the run as if it had never stopped. The limit is
+// a sixth of the whole run's 0.3 s on one thread of this VM (0.4 s, when the
+// run took longer, stopped nothing once the gas kernels were vectorised).
 TEST(Restart, WallTimeStopsWithACheckpointAndTheRunGoesOn) {
   const auto d = fresh_temp_dir("restart_wall");
   write_text_file(d, "deck.yaml", kDeck);
-  const auto first = run_in(d, "deck.yaml problem.wall_time=0.4");
+  const auto first = run_in(d, "deck.yaml problem.wall_time=0.05");
   ASSERT_EQ(first.code, 0) << first.output;
   ASSERT_NE(first.output.find("stopped at problem.wall_time"), std::string::npos) << first.output;
   ASSERT_NE(first.output.find("--restart out/run.checkpoint"), std::string::npos) << first.output;

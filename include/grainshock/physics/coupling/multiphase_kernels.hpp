@@ -101,13 +101,14 @@ struct MixtureToPrimitive {
 // speed (3.29), and each bin's solids pressure (3.13) and friction (3.22).
 // Pair terms use the pair restitution e_lm (granular/pair_restitution.hpp);
 // the mixture compaction speed its alpha rho-weighted mean.
+template <int NB = 0>
 struct GranularClosures {
   FieldView W, C;
   VariableLayout vars;
   GranularModel model;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    const int n = vars.nbins;
+    const int n = NB > 0 ? NB : vars.nbins;
     double alpha[granular::kMaxBins], rho[granular::kMaxBins], d[granular::kMaxBins], theta[granular::kMaxBins],
         e[granular::kMaxBins];
     double alpha_t = 0;
