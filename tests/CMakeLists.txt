@@ -13,7 +13,13 @@ function(grainshock_test name label)
   target_compile_definitions(${name} PRIVATE
     GRAINSHOCK_BINARY="$<TARGET_FILE:grainshock>"
     GRAINSHOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # A device build lists its tests when ctest runs (on the GPU machine), not
+  # after linking: listing starts Kokkos, which needs the device.
+  if(Kokkos_ENABLE_CUDA OR Kokkos_ENABLE_HIP)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)

@@ -24,7 +24,7 @@ mode=${1:-}
 prepare() {
   bash "$here/scripts/setup_deps.sh" --cuda
   cd "$here"
-  cmake --preset cuda -DGRAINSHOCK_BUILD_TESTS=ON -DGRAINSHOCK_BUILD_PERF=ON > /dev/null
+  cmake --preset cuda -DGRAINSHOCK_BUILD_PERF=ON > /dev/null
   cmake --build build-cuda -j "$(nproc)" --target unit_tests verification_tests bench_gas2d bench_granular
   rm -rf "$bundle"
   mkdir -p "$bundle/bin" "$bundle/lib"
@@ -41,7 +41,8 @@ prepare() {
   ompi_plugins=$(dirname "$(readlink -f "$(ldconfig -p | awk '/libmpi\.so\./{print $NF; exit}')")")/openmpi
   [ -d "$ompi_plugins" ] && cp -r "$ompi_plugins" "$bundle/lib/openmpi"
   cp -r /usr/share/openmpi "$bundle/openmpi-share" 2>/dev/null || true
-  cp -r "$here/inputs" "$bundle/inputs"
+  # The tests read decks under the source path compiled into them.
+  echo "$here" > "$bundle/source_dir"
   du -sh "$bundle"
   echo "prepared $bundle (carry it to the device machine: perf/gpu/run.sh device)"
 }
@@ -51,6 +52,9 @@ device() {
   export LD_LIBRARY_PATH="$bundle/lib:${LD_LIBRARY_PATH:-}"
   export OPAL_PREFIX="$bundle" OMPI_MCA_mca_base_component_path="$bundle/lib/openmpi"
   export OMPI_MCA_opal_datadir="$bundle/openmpi-share" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  # The compiled-in source path (of the machine that built the bundle) points at this tree.
+  src=$(cat "$bundle/source_dir")
+  if [ ! -e "$src" ]; then mkdir -p "$(dirname "$src")" && ln -s "$here" "$src"; fi
   results="$here/perf/results"
   mkdir -p "$results"
   nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee "$results/gpu-tests.txt"

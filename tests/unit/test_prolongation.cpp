@@ -188,6 +188,21 @@ TEST(Prolongation, FallsBackToTheCoarseValueWhereAFineCellIsInadmissible) {
   EXPECT_LT(conservation_error(B), 1e-14);
 }
 
+namespace {
+
+// Fine cells (block n, row j, column i) that fail the admissibility check,
+// counted where the fine field lives (a functor: the check takes the
+// device's view type, so a host loop over a mirror would not compile for CUDA).
+struct CountInadmissible {
+  gs::FieldView fine;
+  gs::ConservedStateAdmissible check;
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, const int j, const int i, long& bad) const {
+    bad += !check(fine, n, 0, j, i);
+  }
+};
+
+}  // namespace
+
 // A bin at alpha 0.64 (packing 0.65) next to a region without it, with a
 // 100:1 gas pressure and density jump and opposing velocities: after the
 // fallback every fine cell passes the solver's own admissibility check, and
@@ -226,11 +241,11 @@ TEST(Prolongation, GranularStateNearPackingStaysAdmissible) {
   Kokkos::parallel_reduce("test::admissible", B.t.policy(4),
                           gs::KeepAdmissible<gs::ConservedStateAdmissible>{B.coarse, B.fine, B.pair_view, B.t, check},
                           replaced);
-  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), B.fine);
   long bad = 0;
-  for (size_t n = 0; n < B.pairs.size(); ++n)
-    for (int j = 2; j < 10; ++j)
-      for (int i = 2; i < 10; ++i) bad += !check(f, static_cast<int>(n), 0, j, i);
+  using Cells = Kokkos::MDRangePolicy<Kokkos::Rank<3>>;
+  Kokkos::parallel_reduce("test::inadmissible_fine_cells",
+                          Cells({0, 2, 2}, {static_cast<int>(B.pairs.size()), 10, 10}),
+                          CountInadmissible{B.fine, check}, bad);
   std::printf("near-packing prolongation: %ld coarse cells fell back to constant, %ld inadmissible fine cells\n",
               replaced, bad);
   EXPECT_EQ(bad, 0);
