@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
       if (flag == "--species" && a + 1 < argc) species = std::stoi(argv[++a]);
       if (flag == "--dim" && a + 1 < argc) dim = std::stoi(argv[++a]);
     }
+    if (dim != 2 && dim != 3) {
+      std::fprintf(stderr, "bench_gas2d: --dim %d: expected 2 or 3\n", dim);
+      Kokkos::finalize();
+      return 2;
+    }
     const std::string N = std::to_string(n), B = std::to_string(block);
     const std::string mesh =
         dim == 3 ? "mesh: {dim: 3, cells: [" + N + ", " + N + ", " + N + "], block_cells: [" + B + ", " + B + ", " + B +

@@ -248,6 +248,12 @@ int main(int argc, char** argv) {
   Kokkos::initialize(argc, argv);
   {
     const std::string which = argc > 1 ? argv[1] : "all";
+    if (which != "sod" && which != "vortex" && which != "dusty" && which != "dense" && which != "all") {
+      std::fprintf(stderr, "work_precision: unknown problem '%s' (expected sod, vortex, dusty, dense or all)\n",
+                   which.c_str());
+      Kokkos::finalize();
+      return 2;
+    }
     bool quick = false;
     for (int a = 1; a < argc; ++a) quick = quick || std::string(argv[a]) == "--quick";
     auto first = [&](std::vector<int> v) {
