@@ -76,7 +76,9 @@ struct MultigasConservedToPrimitive {
 // unit mass is rho*_K q_K, so its flux is the mass flux times q_K). The gas
 // volume flux (mass flux over rho_K) goes to A for the non-conservative
 // part of the 1/(gamma-1) advection (GasEnergyFactorAdvection). MULTIGAS
-// is a template flag so that one gas compiles none of it.
+// is a template flag so that one gas compiles none of it. The solver runs
+// one gas through OneGasFaceFlux (one_gas_face_flux.hpp, vectorised); this
+// kernel with MULTIGAS = false is that kernel's reference in the tests.
 template <int DIR, bool MULTIPHASE = false, bool MULTIGAS = false>
 struct GasFaceFlux {
   FieldView W, F, A;
