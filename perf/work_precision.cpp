@@ -162,24 +162,6 @@ void vortex(const std::vector<Scheme>& schemes, const std::vector<int>& cells) {
 
 // --- Dusty shock ------------------------------------------------------------
 
-// The values of a snapshot field; throws where the snapshot has none of that name.
-const std::vector<double>& field(const gs::Snapshot& s, const std::string& name) {
-  const auto at = std::find(s.names.begin(), s.names.end(), name);
-  if (at == s.names.end()) throw std::runtime_error("work_precision: no field " + name + " in the snapshot");
-  return s.values[at - s.names.begin()];
-}
-
-double window_mean(const gs::Snapshot& s, const std::string& name, double x0, double x1) {
-  const auto& v = field(s, name);
-  double sum = 0;
-  int n = 0;
-  for (size_t o = 0; o < v.size(); ++o) {
-    const double x = gs::testing::snapshot_center(s, o, 0);
-    if (x >= x0 && x <= x1) sum += v[o], ++n;
-  }
-  return sum / n;
-}
-
 void dusty(const std::vector<Scheme>& schemes, const std::vector<int>& cells) {
   const double p1 = 67000.0, T1 = 295.0, gamma = 1.4, R = gs::gas::kUniversalGasConstant / 0.0289647;
   const double a1 = std::sqrt(gamma * R * T1), M = 1.4, U = 2.0 * a1 / (gamma + 1.0) * (M - 1.0 / M);
@@ -200,7 +182,7 @@ void dusty(const std::vector<Scheme>& schemes, const std::vector<int>& cells) {
       auto sim = gs::testing::make_simulation(deck, scheme_overrides(s));
       const Result r = run_timed(sim, 1.5e-3);
       const auto snap = gs::take_snapshot(sim);
-      const double p = window_mean(snap, "gas.p", 0.06, 0.16), T = window_mean(snap, "gas.T", 0.06, 0.16);
+      const double p = gs::testing::window_mean(snap, "gas.p", 0.06, 0.16), T = gs::testing::window_mean(snap, "gas.T", 0.06, 0.16);
       print_row("dusty", s, n, r, std::fmax(std::fabs(p / eq.p - 1), std::fabs(T / eq.T - 1)));
     }
 }
@@ -215,7 +197,7 @@ std::vector<double> dense_alpha(int n, const Scheme& s, Result& r, const std::st
   gs::Simulation sim(gs::make_run_config(deck));
   r = run_timed(sim, 1.0e-4);
   const auto snap = gs::take_snapshot(sim);
-  const auto& v = field(snap, "bin1.alpha");
+  const auto& v = gs::testing::field_values(snap, "bin1.alpha");
   std::vector<double> alpha(n);
   for (size_t o2 = 0; o2 < v.size(); ++o2)
     alpha[static_cast<size_t>(gs::testing::snapshot_center(snap, o2, 0) / (0.06 / n))] = v[o2];

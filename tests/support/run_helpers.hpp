@@ -121,6 +121,18 @@ inline double snapshot_center(const Snapshot& s, size_t o, int d) {
   return s.boxes[b].center(d, idx[d], 0);
 }
 
+// Mean of a field over the cells whose centre x lies in [x0, x1] (1D).
+inline double window_mean(const Snapshot& s, const std::string& name, double x0, double x1) {
+  const auto& v = field_values(s, name);
+  double sum = 0;
+  int n = 0;
+  for (size_t o = 0; o < v.size(); ++o) {
+    const double x = snapshot_center(s, o, 0);
+    if (x >= x0 && x <= x1) sum += v[o], ++n;
+  }
+  return n ? sum / n : std::nan("");
+}
+
 // L1 norm (mean absolute difference) of a field against f(x, y, z).
 template <class Exact>
 double l1_error(const Snapshot& s, const std::string& field, Exact exact) {

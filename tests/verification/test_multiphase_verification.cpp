@@ -541,18 +541,6 @@ TEST(MultiphaseConservation, SourceStepConservesEnergyToRoundOff) {
 
 namespace {
 
-// Mean of a field over cells with x in [x0, x1].
-double window_mean(const gs::Snapshot& s, const std::string& name, double x0, double x1) {
-  const auto& v = field_values(s, name);
-  double sum = 0;
-  int n = 0;
-  for (size_t o = 0; o < v.size(); ++o) {
-    const double x = gs::testing::snapshot_center(s, o, 0);
-    if (x >= x0 && x <= x1) sum += v[o], ++n;
-  }
-  return n ? sum / n : std::nan("");
-}
-
 // Largest x where field > level (the front of a right-running wave).
 double front_position(const gs::Snapshot& s, const std::string& name, double level) {
   const auto& v = field_values(s, name);
@@ -626,8 +614,8 @@ TEST(MultiphaseDustyShockRelaxation, PistonDrivenShockReachesEquilibriumState) {
   const double x_b = front_position(s, "gas.p", p_mid);
   const double W_run = (x_b - x_a) / 0.5e-3;
   const double x0 = 0.06, x1 = 0.16;
-  const double p = window_mean(s, "gas.p", x0, x1), rho = window_mean(s, "gas.rho", x0, x1),
-               T = window_mean(s, "gas.T", x0, x1), u = window_mean(s, "gas.u", x0, x1);
+  const double p = gs::testing::window_mean(s, "gas.p", x0, x1), rho = gs::testing::window_mean(s, "gas.rho", x0, x1),
+               T = gs::testing::window_mean(s, "gas.T", x0, x1), u = gs::testing::window_mean(s, "gas.u", x0, x1);
   std::printf("dusty shock, U = %.3f m/s: equilibrium W = %.3f m/s, p2 = %.1f Pa, rho2 = %.5f kg/m^3, T2 = %.3f K\n", U,
               eq.W, eq.p, eq.rho, eq.T);
   std::printf("  run (plateau [%.2f, %.2f] m at t = %.2e s): p %.1f (%+.2e) rho %.5f (%+.2e) T_g %.3f (%+.2e) "
@@ -641,8 +629,8 @@ TEST(MultiphaseDustyShockRelaxation, PistonDrivenShockReachesEquilibriumState) {
   EXPECT_LT(std::fabs(W_run / eq.W - 1), 0.02);
   for (size_t l = 0; l < bins.size(); ++l) {
     const std::string b = bin_name(static_cast<int>(l));
-    const double a = window_mean(s, b + ".alpha", x0, x1), ub = window_mean(s, b + ".u", x0, x1),
-                 Tb = window_mean(s, b + ".T", x0, x1);
+    const double a = gs::testing::window_mean(s, b + ".alpha", x0, x1), ub = gs::testing::window_mean(s, b + ".u", x0, x1),
+                 Tb = gs::testing::window_mean(s, b + ".T", x0, x1);
     std::printf("  %s: alpha %.5e (eq %.5e, %+.2e) u/U %+.2e T %.3f (%+.2e)\n", b.c_str(), a, eq.alpha[l],
                 a / eq.alpha[l] - 1, ub / U, Tb, Tb / eq.T - 1);
     EXPECT_LT(std::fabs(a / eq.alpha[l] - 1), 0.005) << b;
@@ -707,9 +695,9 @@ GranularShockResult granular_shock_run(const std::vector<std::string>& overrides
   // cell and the shock), at the later time.
   const double x_guess = crossing_from_left(s2, "bin1.alpha", 0.55);
   const double w0 = 0.2 * x_guess, w1 = 0.8 * x_guess;
-  r.alpha2 = window_mean(s2, "bin1.alpha", w0, w1);
-  r.pf_mean = window_mean(s2, "bin1.p_fric", w0, w1);
-  r.u2 = window_mean(s2, "bin1.u", w0, w1);
+  r.alpha2 = gs::testing::window_mean(s2, "bin1.alpha", w0, w1);
+  r.pf_mean = gs::testing::window_mean(s2, "bin1.p_fric", w0, w1);
+  r.u2 = gs::testing::window_mean(s2, "bin1.u", w0, w1);
   const auto& a = field_values(s2, "bin1.alpha");
   for (size_t o = 0; o < a.size(); ++o) {
     const double x = gs::testing::snapshot_center(s2, o, 0);
