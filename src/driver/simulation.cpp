@@ -198,35 +198,58 @@ void Simulation::set_tree(const BlockTree& tree) {
   rate_current_ = false;
 }
 
+// With bins on several ranks, the interior primitives and closures are
+// computed while the halo interiors are in flight, the ghosts' after the
+// fill; both are cellwise, so the split changes no bit. Gas alone does not
+// overlap: its conversion is ~6 % of a step, and splitting it into seven
+// kernels cost more than it hid (perf/run_mpi.sh: 2 ranks, 384x128 in 32^2
+// blocks, 3 % slower; the dust layer 2.5 % faster).
 void Simulation::fill_ghosts_and_primitives() {
   const BlockGrid& g = mesh_.grid();
+  const bool overlap = granular() && !mesh_.exchange().interiors.empty();
   fill_ghosts(fields_.U, mesh_, ghost_rules_,
-              ConservedStateAdmissible{layout_, config_.eos, config_.granular.bins, config_.granular.alpha_max_single});
+              ConservedStateAdmissible{layout_, config_.eos, config_.granular.bins, config_.granular.alpha_max_single},
+              [&](ExchangeInFlight& interiors) {
+                if (overlap) convert_to_primitives(interior_range(g), &interiors);
+              });
   fill_nonreflecting_ghosts();
-  if (granular()) {
-    Kokkos::parallel_for("granular::conserved_to_primitive", all_cells(g),
-                         MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins,
-                                            config_.species});
-    with_bin_count(layout_.nbins, [&](auto nb) {
-      Kokkos::parallel_for("granular::closures", all_cells(g),
-                           GranularClosures<decltype(nb)::value>{fields_.W, fields_.C, layout_, model_});
-    });
+  if (overlap) {
+    CellRange slabs[6];
+    const int nslabs = ghost_slabs(g, slabs);
+    for (int s = 0; s < nslabs; ++s) convert_to_primitives(slabs[s], nullptr);
   } else {
-    if (layout_.multigas())
-      Kokkos::parallel_for("gas::conserved_to_primitive_multigas", all_cells(g),
-                           gas::MultigasConservedToPrimitive{fields_.U, fields_.W, layout_, config_.species});
-    else if (g.dim == 1)
-      parallel_for_vectorised("gas::conserved_to_primitive", all_cell_range(g),
-                              gas::OneGasConservedToPrimitive<1>{fields_.U, fields_.W, config_.eos});
-    else if (g.dim == 2)
-      parallel_for_vectorised("gas::conserved_to_primitive", all_cell_range(g),
-                              gas::OneGasConservedToPrimitive<2>{fields_.U, fields_.W, config_.eos});
-    else
-      parallel_for_vectorised("gas::conserved_to_primitive", all_cell_range(g),
-                              gas::OneGasConservedToPrimitive<3>{fields_.U, fields_.W, config_.eos});
+    convert_to_primitives(all_cell_range(g), nullptr);
   }
   primitives_current_ = true;
   rate_current_ = false;
+}
+
+// W (and C) from U over `cells`; `in_flight`, where given, is let progress
+// between kernels.
+void Simulation::convert_to_primitives(const CellRange& cells, ExchangeInFlight* in_flight) {
+  const int dim = mesh_.grid().dim;
+  if (granular()) {
+    Kokkos::parallel_for("granular::conserved_to_primitive", cell_policy(cells),
+                         MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins,
+                                            config_.species});
+    if (in_flight) in_flight->progress();
+    with_bin_count(layout_.nbins, [&](auto nb) {
+      Kokkos::parallel_for("granular::closures", cell_policy(cells),
+                           GranularClosures<decltype(nb)::value>{fields_.W, fields_.C, layout_, model_});
+    });
+  } else if (layout_.multigas()) {
+    Kokkos::parallel_for("gas::conserved_to_primitive_multigas", cell_policy(cells),
+                         gas::MultigasConservedToPrimitive{fields_.U, fields_.W, layout_, config_.species});
+  } else if (dim == 1) {
+    parallel_for_vectorised("gas::conserved_to_primitive", cells,
+                            gas::OneGasConservedToPrimitive<1>{fields_.U, fields_.W, config_.eos});
+  } else if (dim == 2) {
+    parallel_for_vectorised("gas::conserved_to_primitive", cells,
+                            gas::OneGasConservedToPrimitive<2>{fields_.U, fields_.W, config_.eos});
+  } else {
+    parallel_for_vectorised("gas::conserved_to_primitive", cells,
+                            gas::OneGasConservedToPrimitive<3>{fields_.U, fields_.W, config_.eos});
+  }
 }
 
 // The gas part of the ghosts of every nonreflecting face, after the mesh's

@@ -73,8 +73,52 @@ bool g_gpu_aware = false;
 const ExchangeStatistics& exchange_statistics() { return g_stats; }
 void set_gpu_aware_mpi(bool on) { g_gpu_aware = on; }
 
-void exchange(const ExchangeRound& round, const FieldView& from, const FieldView& into, int tag) {
-  if (round.empty()) return;
+struct ExchangeInFlight::Messages {
+  const ExchangeRound* round = nullptr;
+  FieldView into;
+  size_t recv_size = 0;
+  long long sent = 0;  // values
+  std::vector<MPI_Request> requests;
+  double seconds = 0;  // in start and finish, not in between
+};
+
+ExchangeInFlight::ExchangeInFlight() = default;
+ExchangeInFlight::ExchangeInFlight(ExchangeInFlight&&) noexcept = default;
+ExchangeInFlight& ExchangeInFlight::operator=(ExchangeInFlight&&) noexcept = default;
+
+ExchangeInFlight::~ExchangeInFlight() {
+  if (messages_) MPI_Waitall(static_cast<int>(messages_->requests.size()), messages_->requests.data(), MPI_STATUSES_IGNORE);
+}
+
+void ExchangeInFlight::progress() {
+  if (!messages_) return;
+  int done = 0;
+  check(MPI_Testall(static_cast<int>(messages_->requests.size()), messages_->requests.data(), &done,
+                    MPI_STATUSES_IGNORE),
+        "Testall");
+}
+
+void ExchangeInFlight::finish() {
+  if (!messages_) return;
+  const auto start = std::chrono::steady_clock::now();
+  Messages& m = *messages_;
+  const ExchangeRound& round = *m.round;
+  check(MPI_Waitall(static_cast<int>(m.requests.size()), m.requests.data(), MPI_STATUSES_IGNORE), "Waitall");
+  g_stats.wait_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto head = [](const auto& view, size_t n) { return Kokkos::subview(view, std::make_pair(size_t(0), n)); };
+  if (!g_gpu_aware) Kokkos::deep_copy(head(round.recv_buffer, m.recv_size), head(round.recv_staging, m.recv_size));
+  copy_boxes<false>(round.recv, round.recv_extent, m.into, round.recv_buffer);
+  Kokkos::fence();
+  m.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  g_stats.seconds += m.seconds;
+  g_stats.bytes_sent += m.sent * static_cast<long long>(sizeof(double));
+  g_stats.messages += static_cast<long long>(m.requests.size()) / 2;
+  messages_.reset();
+}
+
+ExchangeInFlight start_exchange(const ExchangeRound& round, const FieldView& from, const FieldView& into, int tag) {
+  ExchangeInFlight in_flight;
+  if (round.empty()) return in_flight;
   const auto start = std::chrono::steady_clock::now();
   const long long nc = static_cast<long long>(from.extent(1));
   const size_t send_size = static_cast<size_t>(round.send_first.back() * nc);
@@ -95,32 +139,36 @@ void exchange(const ExchangeRound& round, const FieldView& from, const FieldView
   }
   auto send_host = g_gpu_aware ? Unmanaged(send.data(), send_size) : Unmanaged(round.send_staging.data(), send_size);
   auto recv_host = g_gpu_aware ? Unmanaged(recv.data(), recv_size) : Unmanaged(round.recv_staging.data(), recv_size);
+  in_flight.messages_ = std::make_unique<ExchangeInFlight::Messages>();
+  ExchangeInFlight::Messages& m = *in_flight.messages_;
+  m.round = &round;
+  m.into = into;
+  m.recv_size = recv_size;
+  m.sent = static_cast<long long>(send_size);
   const int np = static_cast<int>(round.peers.size());
-  std::vector<MPI_Request> requests;
-  requests.reserve(2 * np);
+  m.requests.reserve(2 * np);
   for (int p = 0; p < np; ++p) {
     const long long n = (round.recv_first[p + 1] - round.recv_first[p]) * nc;
     if (n == 0) continue;
-    requests.emplace_back();
+    m.requests.emplace_back();
     check(MPI_Irecv(recv_host.data() + round.recv_first[p] * nc, static_cast<int>(n), MPI_DOUBLE, round.peers[p], tag,
-                    MPI_COMM_WORLD, &requests.back()),
+                    MPI_COMM_WORLD, &m.requests.back()),
           "Irecv");
   }
   for (int p = 0; p < np; ++p) {
     const long long n = (round.send_first[p + 1] - round.send_first[p]) * nc;
     if (n == 0) continue;
-    requests.emplace_back();
+    m.requests.emplace_back();
     check(MPI_Isend(send_host.data() + round.send_first[p] * nc, static_cast<int>(n), MPI_DOUBLE, round.peers[p], tag,
-                    MPI_COMM_WORLD, &requests.back()),
+                    MPI_COMM_WORLD, &m.requests.back()),
           "Isend");
   }
-  check(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "Waitall");
-  if (!g_gpu_aware) Kokkos::deep_copy(head(recv, recv_size), head(round.recv_staging, recv_size));
-  copy_boxes<false>(round.recv, round.recv_extent, into, recv);
-  Kokkos::fence();
-  g_stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  g_stats.bytes_sent += round.send_first.back() * nc * static_cast<long long>(sizeof(double));
-  g_stats.messages += static_cast<long long>(requests.size()) / 2;
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return in_flight;
+}
+
+void exchange(const ExchangeRound& round, const FieldView& from, const FieldView& into, int tag) {
+  start_exchange(round, from, into, tag).finish();
 }
 
 void exchange(const ExchangeRound& round, const FieldView& F, int tag) { exchange(round, F, F, tag); }

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 
 namespace grainshock {
@@ -10,6 +11,13 @@ namespace {
 
 bool g_started = false;  // this process called MPI_Init
 int g_rank = 0, g_size = 1;
+double g_reduction_seconds = 0;
+
+// Adds the time from its construction to its end to g_reduction_seconds.
+struct ReductionTimer {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  ~ReductionTimer() { g_reduction_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+};
 
 // Launchers that set these start every rank with MPI's environment.
 bool launched_by_mpi() {
@@ -44,22 +52,27 @@ void Communicator::abort_all(int code) {
 
 int Communicator::rank() { return g_rank; }
 int Communicator::size() { return g_size; }
+double Communicator::reduction_seconds() { return g_reduction_seconds; }
 
 void Communicator::sum(double* values, int n) {
+  const ReductionTimer timer;
   if (g_size > 1 && n > 0) MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
 
 void Communicator::max(double* values, int n) {
+  const ReductionTimer timer;
   if (g_size > 1 && n > 0) MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }
 
 long long Communicator::sum(long long v) {
+  const ReductionTimer timer;
   if (g_size > 1) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
   return v;
 }
 
 bool Communicator::any(bool v) {
   if (g_size == 1) return v;
+  const ReductionTimer timer;
   int x = v ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &x, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
   return x != 0;
@@ -79,6 +92,7 @@ std::vector<int> gather_counts(int n, std::vector<int>& displs) {
 
 std::vector<double> Communicator::all_gather(const std::vector<double>& local) {
   if (g_size == 1) return local;
+  const ReductionTimer timer;
   std::vector<int> displs;
   const auto counts = gather_counts(static_cast<int>(local.size()), displs);
   std::vector<double> all(static_cast<size_t>(displs.back() + counts.back()));
@@ -107,6 +121,7 @@ std::string Communicator::broadcast(const std::string& text, int from) {
 }
 
 int Communicator::first_rank_where(bool v) {
+  const ReductionTimer timer;
   int r = v ? g_rank : g_size;
   if (g_size > 1) MPI_Allreduce(MPI_IN_PLACE, &r, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   return r == g_size ? -1 : r;

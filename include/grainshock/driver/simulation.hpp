@@ -88,6 +88,7 @@ class Simulation {
  private:
   bool granular() const { return layout_.nbins > 0; }
   void fill_ghosts_and_primitives();
+  void convert_to_primitives(const CellRange& cells, ExchangeInFlight* in_flight);
   void fill_nonreflecting_ghosts();
   template <int DIR>
   void face_fluxes();

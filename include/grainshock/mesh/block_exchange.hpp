@@ -17,6 +17,7 @@
 // global slot order, so no list is ever sent. On one rank every round is
 // empty and costs nothing.
 #include <Kokkos_Core.hpp>
+#include <memory>
 #include <vector>
 
 #include "grainshock/state/fields.hpp"
@@ -59,6 +60,7 @@ struct BlockExchange {
 // What this rank's exchanges cost so far (perf/, the run's summary).
 struct ExchangeStatistics {
   double seconds = 0;      // packing, messages, unpacking
+  double wait_seconds = 0; // of those, waiting for messages (a slower peer)
   long long bytes_sent = 0;
   long long messages = 0;
 };
@@ -69,9 +71,40 @@ const ExchangeStatistics& exchange_statistics();
 // GPU-aware, e.g. Open MPI with UCX and CUDA). No difference on host builds.
 void set_gpu_aware_mpi(bool on);
 
+// One round's messages in flight, from start_exchange to finish(). Work
+// that reads neither the halo copies nor anything finish() writes may run
+// in between: the interior primitives do (driver/simulation.cpp), so that a
+// rank computes instead of waiting for a slower peer, and on a GPU the
+// device computes while the host drives MPI.
+class ExchangeInFlight {
+ public:
+  ExchangeInFlight();
+  ExchangeInFlight(ExchangeInFlight&&) noexcept;
+  ExchangeInFlight& operator=(ExchangeInFlight&&) noexcept;
+  // Waits for what is still in flight (an exception between start and
+  // finish must not leave MPI writing into freed buffers); unpacks nothing.
+  ~ExchangeInFlight();
+  // Lets MPI move messages while this rank computes (tests the requests);
+  // call it between kernels of the overlapped work.
+  void progress();
+  // Waits for every message and unpacks what came into the halo copies.
+  void finish();
+  bool pending() const { return messages_ != nullptr; }
+
+ private:
+  friend ExchangeInFlight start_exchange(const ExchangeRound&, const FieldView&, const FieldView&, int);
+  struct Messages;  // the MPI requests and what finish() unpacks (block_exchange.cpp)
+  std::unique_ptr<Messages> messages_;
+};
+
+// Packs what this rank sends of `from` and posts every message of the round;
+// the returned handle's finish() unpacks into `into`. `tag` separates
+// rounds that could overlap. An empty round returns a handle with nothing
+// pending.
+ExchangeInFlight start_exchange(const ExchangeRound& round, const FieldView& from, const FieldView& into, int tag);
+
 // Runs one round on field F: packs what this rank sends, exchanges the
 // buffers with its peers, unpacks what it receives into the halo blocks.
-// `tag` separates rounds that could overlap.
 void exchange(const ExchangeRound& round, const FieldView& F, int tag);
 
 // A round from its boxes per peer (offsets are filled in here); both sides

@@ -190,11 +190,16 @@ struct FillGhostCells {
 // Fills every ghost cell of this rank's blocks of U on `mesh` (both passes),
 // first bringing the halo copies of other ranks' blocks up to date
 // (mesh/block_exchange.hpp): their interiors before the first pass, the
-// coarse ones' ghosts after it.
-template <class Admissible>
-void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules, const Admissible& admissible) {
+// coarse ones' ghosts after it. While the interiors are in flight it calls
+// `while_in_flight(ExchangeInFlight&)`, which may read this rank's own
+// blocks of U but neither write U nor read its ghosts or halo copies.
+template <class Admissible, class WhileInFlight>
+void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules, const Admissible& admissible,
+                 const WhileInFlight& while_in_flight) {
   const BlockGrid& g = mesh.grid();
-  exchange(mesh.exchange().interiors, U, kTagInteriors);
+  ExchangeInFlight interiors = start_exchange(mesh.exchange().interiors, U, U, kTagInteriors);
+  while_in_flight(interiors);
+  interiors.finish();
   FillGhostCells<Admissible> fill{U, g, mesh.boundary(), rules, mesh.geometry(), mesh.neighbors(),
                                   static_cast<int>(U.extent(1)), false, admissible};
   CellRange slabs[6];
@@ -204,6 +209,11 @@ void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules
   exchange(mesh.exchange().coarse_blocks, U, kTagCoarseBlocks);
   fill.prolong_pass = true;
   for (int s = 0; s < nslabs; ++s) Kokkos::parallel_for("mesh::prolong_ghost_cells", cell_policy(slabs[s]), fill);
+}
+
+template <class Admissible>
+void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules, const Admissible& admissible) {
+  fill_ghosts(U, mesh, rules, admissible, [](ExchangeInFlight&) {});
 }
 
 void fill_ghosts(const FieldView& U, const Mesh& mesh, const GhostComponentRules& rules);

@@ -46,6 +46,10 @@ class Communicator {
   // The lowest rank for which `v` holds (-1: none).
   static int first_rank_where(bool v);
   static void barrier();
+  // Wall seconds this rank spent in the reductions and gathers above, most
+  // of it waiting for slower ranks (what a measured load balance leaves
+  // out of a rank's compute time, driver/load_balance.hpp).
+  static double reduction_seconds();
 };
 
 }  // namespace grainshock
