@@ -15,6 +15,7 @@ add_library(grainshock_lib STATIC
   driver/force_budget.cpp
   driver/stall_detector.cpp
   driver/simulation.cpp
+  driver/load_meter.cpp
   io/checkpoint.cpp
   io/hdf5_util.cpp
   io/hdf5_writer.cpp

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <new>
+#include <vector>
 
 #include "grainshock/core/config.hpp"
 #include "grainshock/core/deck.hpp"
@@ -49,6 +50,23 @@ int report_and_stop_all(const char* kind, const std::string& message, int code) 
   grainshock::Communicator::abort_all(code);
 }
 
+// The ranks' compute seconds per block-step (driver/load_meter.hpp): equal
+// where equal block counts balance the work.
+void print_load_balance(const std::vector<double>& per_block_step) {
+  double sum = 0, slowest = 0;
+  int n = 0, which = 0;
+  for (size_t r = 0; r < per_block_step.size(); ++r) {
+    if (per_block_step[r] < 0) continue;
+    sum += per_block_step[r];
+    ++n;
+    if (per_block_step[r] > slowest) slowest = per_block_step[r], which = static_cast<int>(r);
+  }
+  if (n == 0 || !(sum > 0)) return;
+  const double mean = sum / n;
+  std::printf("grainshock: compute per block-step %.3g ms (mean of the ranks), slowest %.3fx the mean (rank %d)\n",
+              1e3 * mean, slowest / mean, which);
+}
+
 int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg, const grainshock::Checkpoint* restart,
              const std::string& restart_path) {
   const bool root = grainshock::Communicator::root();
@@ -66,6 +84,8 @@ int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg, const gra
   const double exchange_seconds = grainshock::Communicator::max(traffic.seconds);
   const double exchange_bytes = grainshock::Communicator::sum(static_cast<double>(traffic.bytes_sent));
   const double messages = grainshock::Communicator::sum(static_cast<double>(traffic.messages));
+  const std::vector<double> per_block_step =
+      grainshock::Communicator::all_gather({sim.load_meter().seconds_per_block_step()});
   if (!root) return 0;
   std::printf("grainshock: %ld steps to t = %.6g s in %.2f s (%.3e cell-updates/s); output in %s\n", summary.steps,
               summary.time, summary.wall_seconds, summary.cell_updates_per_second, summary.output_dir.c_str());
@@ -76,6 +96,7 @@ int run_deck(grainshock::Deck& deck, const grainshock::RunConfig& cfg, const gra
   if (grainshock::Communicator::parallel())
     std::printf("grainshock: %d ranks; halo exchange %.2f s (slowest rank), %.3g MB in %.0f messages\n",
                 grainshock::Communicator::size(), exchange_seconds, exchange_bytes / 1e6, messages);
+  if (grainshock::Communicator::parallel()) print_load_balance(per_block_step);
   if (summary.stopped_at_wall_time)
     std::printf("grainshock: stopped at problem.wall_time (%.6g s) before t_end; continue with: grainshock --restart "
                 "%s\n",

@@ -501,6 +501,15 @@ void Simulation::apply_sources(double dt, bool before_transport) {
 // taken again from its start state with a quarter of the step, up to four
 // times. Gas-only runs need no retry (and pay nothing for it).
 double Simulation::advance_with_retry(double dt) {
+  if (!Communicator::parallel()) return advance_retrying(dt);
+  load_meter_.start_step();
+  const double taken = advance_retrying(dt);
+  Kokkos::fence();
+  load_meter_.end_step(mesh_.grid().num_blocks());
+  return taken;
+}
+
+double Simulation::advance_retrying(double dt) {
   if (!granular()) {
     advance(dt);
     return dt;

@@ -14,6 +14,7 @@ import argparse
 import csv
 import os
 import random
+import re
 import shutil
 import signal
 import subprocess
@@ -97,6 +98,17 @@ def compare_runs(ref_dir, other_dir, label):
     print(f"ok {label}: {len(snaps)} snapshots and history.csv bitwise")
 
 
+def check_load_line(stdout, label):
+    """Several ranks report their compute per block-step: a positive mean and
+    the slowest rank at or above it."""
+    m = re.search(r"compute per block-step ([-+0-9.eE]+) ms \(mean of the ranks\), slowest ([0-9.]+)x the mean", stdout)
+    if not m:
+        sys.exit(f"FAIL {label}: no load-balance line in\n{stdout[-2000:]}")
+    mean, slowest = float(m.group(1)), float(m.group(2))
+    if not (mean > 0 and slowest >= 1.0):
+        sys.exit(f"FAIL {label}: load-balance line with mean {mean} ms, slowest {slowest}x the mean")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--binary", required=True)
@@ -126,8 +138,10 @@ def main():
         dirs = {}
         for n in ranks:
             d = os.path.join(args.work, f"{name}.np{n}")
-            mpirun(n, [args.binary, deck, f"output.dir={d}"] + overrides)
+            r = mpirun(n, [args.binary, deck, f"output.dir={d}"] + overrides)
             dirs[n] = d
+            if n > 1:
+                check_load_line(r.stdout, f"{name} np{n}")
         for n in ranks[1:]:
             compare_runs(dirs[ranks[0]], dirs[n], f"{name} np{ranks[0]} vs np{n}")
         if name == "periodic_dusty_disc_amr":  # threads do not change the bits either

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "grainshock/core/config.hpp"
+#include "grainshock/driver/load_meter.hpp"
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/mesh/ghost_fill.hpp"
 #include "grainshock/mesh/mesh.hpp"
@@ -32,6 +33,8 @@ class Simulation {
   // dt/256 fails.
   double advance_with_retry(double dt);
   long retried_steps() const { return retried_steps_; }
+  // This rank's compute time in its steps (several ranks only; driver/load_meter.hpp).
+  const LoadMeter& load_meter() const { return load_meter_; }
 
   double time() const { return time_; }
   long step() const { return step_; }
@@ -87,6 +90,7 @@ class Simulation {
 
  private:
   bool granular() const { return layout_.nbins > 0; }
+  double advance_retrying(double dt);
   void fill_ghosts_and_primitives();
   void convert_to_primitives(const CellRange& cells, ExchangeInFlight* in_flight);
   void fill_nonreflecting_ghosts();
@@ -116,6 +120,7 @@ class Simulation {
   long retried_steps_ = 0;
   long regrids_ = 0, regrid_fallback_cells_ = 0;
   double regrid_seconds_ = 0;
+  LoadMeter load_meter_;
   FieldView backup_;  // start-of-step state for retries (granular runs only)
 };
 
