@@ -4,7 +4,9 @@
 # doubled along x with the ranks), for a gas-only 2D scene and a two-bin
 # dusty one, uniform and adaptive. Per run (median wall time of RUNS runs):
 # steps, cell updates per second, the slowest rank's time in the halo
-# exchange, the bytes and messages all ranks sent. Writes perf/results/mpi.csv.
+# exchange, the bytes and messages all ranks sent, and the slowest rank's
+# compute per block-step over the ranks' mean (1: equal block counts balance
+# the work). Writes perf/results/mpi.csv.
 # Build first: scripts/build.sh openmp
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -18,8 +20,9 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_PROC_BIND=f
 cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -n1)
 {
   echo "# grainshock MPI scaling; machine: $cpu, $(nproc) cores; $(date -u +%Y-%m-%d); commit $(git -C "$here" rev-parse --short HEAD)"
-  echo "# median of $runs runs (by wall time); exchange_s: slowest rank's halo exchange time; MB, messages: all ranks"
-  echo "scene,scaling,cells,ranks,threads,steps,seconds,cell_updates_per_s,exchange_s,exchange_MB,messages"
+  echo "# median of $runs runs (by wall time); exchange_s: slowest rank's halo exchange time; MB, messages: all ranks;"
+  echo "# slowest_rank: the slowest rank's compute seconds per block-step over the ranks' mean"
+  echo "scene,scaling,cells,ranks,threads,steps,seconds,cell_updates_per_s,exchange_s,exchange_MB,messages,slowest_rank"
 } > "$out"
 # run NAME SCALING RANKS THREADS DECK [overrides...]
 run() {
@@ -35,18 +38,21 @@ run() {
       log=$(mpirun --oversubscribe --bind-to none -np "$ranks" -x OMP_NUM_THREADS="$threads" "$bin" "$deck" \
         "output.dir=$work/run" "$@")
     fi
-    local final cells steps secs rate xs xmb msgs
+    local final cells steps secs rate xs xmb msgs slowest
     final=$(printf '%s\n' "$log" | grep '^grainshock: .* steps to t')
     steps=$(printf '%s' "$final" | sed -E 's/^grainshock: ([0-9]+) steps.*/\1/')
     secs=$(printf '%s' "$final" | sed -E 's/.* in ([0-9.]+) s \(.*/\1/')
     rate=$(printf '%s' "$final" | sed -E 's/.*\(([-+0-9.eE]+) cell-updates.*/\1/')
-    xs=0 xmb=0 msgs=0
+    xs=0 xmb=0 msgs=0 slowest=1
     if x=$(printf '%s\n' "$log" | grep '^grainshock: .* ranks; halo exchange'); then
       xs=$(printf '%s' "$x" | sed -E 's/.*halo exchange ([0-9.]+) s.*/\1/')
       xmb=$(printf '%s' "$x" | sed -E 's/.*rank\), ([-+0-9.eE]+) MB.*/\1/')
       msgs=$(printf '%s' "$x" | sed -E 's/.* in ([0-9]+) messages.*/\1/')
     fi
-    rows+=("$steps,$secs,$rate,$xs,$xmb,$msgs")
+    if x=$(printf '%s\n' "$log" | grep '^grainshock: compute per block-step'); then
+      slowest=$(printf '%s' "$x" | sed -E 's/.*slowest ([0-9.]+)x.*/\1/')
+    fi
+    rows+=("$steps,$secs,$rate,$xs,$xmb,$msgs,$slowest")
   done
   local median
   median=$(printf '%s\n' "${rows[@]}" | sort -t, -k2 -g | sed -n "$(( (runs + 1) / 2 ))p")
