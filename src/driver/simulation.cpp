@@ -202,8 +202,10 @@ void Simulation::set_tree(const BlockTree& tree) {
 // computed while the halo interiors are in flight, the ghosts' after the
 // fill; both are cellwise, so the split changes no bit. Gas alone does not
 // overlap: its conversion is ~6 % of a step, and splitting it into seven
-// kernels cost more than it hid (perf/run_mpi.sh: 2 ranks, 384x128 in 32^2
-// blocks, 3 % slower; the dust layer 2.5 % faster).
+// kernels cost more than it hid (2 ranks, 384x128 in 32^2 blocks: 3 %
+// slower; the dust layer 2.5-5 % faster). Overlapping the gas face fluxes
+// that read no ghost as well hid a quarter of the exchange time and still
+// ran 5 % slower on the adaptive cylinder (docs/model.md, "Ranks").
 void Simulation::fill_ghosts_and_primitives() {
   const BlockGrid& g = mesh_.grid();
   const bool overlap = granular() && !mesh_.exchange().interiors.empty();
@@ -353,52 +355,6 @@ std::string Simulation::first_nonphysical_cell() const {
 }
 
 template <int DIR>
-void Simulation::one_gas_face_fluxes(const CellRange& faces) {
-  static const char* names[3] = {"gas::hllc_flux_x", "gas::hllc_flux_y", "gas::hllc_flux_z"};
-  const auto& c = config_;
-  gas::OneGasFaceFluxLauncher<DIR, false>(fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos)(
-      names[DIR], faces, c.reconstruction, c.muscl);
-}
-
-void Simulation::one_gas_face_fluxes(int dir, const CellRange& faces) {
-  if (dir == 0) one_gas_face_fluxes<0>(faces);
-  if (dir == 1) one_gas_face_fluxes<1>(faces);
-  if (dir == 2) one_gas_face_fluxes<2>(faces);
-}
-
-// Gas alone on several ranks, where the ghosts are stale: the interior
-// primitives and the face fluxes that read no ghost (MUSCL: two cells either
-// side) are computed while the halo interiors are in flight; the ghosts'
-// primitives and the faces next to the block ends after the fill. Each face
-// is computed once by the same arithmetic, so the split changes no bit.
-void Simulation::fill_ghosts_overlapping_fluxes() {
-  const BlockGrid& g = mesh_.grid();
-  constexpr int kReach = 2;
-  CellRange deep[3], rim[3][2];
-  int nrim[3] = {0, 0, 0};
-  for (int d = 0; d < g.dim; ++d) nrim[d] = split_interior_faces(g, d, kReach, deep[d], rim[d]);
-  fill_ghosts(fields_.U, mesh_, ghost_rules_,
-              ConservedStateAdmissible{layout_, config_.eos, config_.granular.bins, config_.granular.alpha_max_single},
-              [&](ExchangeInFlight& interiors) {
-                convert_to_primitives(interior_range(g), nullptr);
-                for (int d = 0; d < g.dim; ++d) {
-                  interiors.progress();
-                  if (nrim[d] == 2) one_gas_face_fluxes(d, deep[d]);
-                }
-              });
-  fill_nonreflecting_ghosts();
-  CellRange slabs[6];
-  const int nslabs = ghost_slabs(g, slabs);
-  for (int s = 0; s < nslabs; ++s) convert_to_primitives(slabs[s], nullptr);
-  primitives_current_ = true;
-  rate_current_ = false;
-  for (int d = 0; d < g.dim; ++d) {
-    for (int r = 0; r < nrim[d]; ++r) one_gas_face_fluxes(d, rim[d][r]);
-    take_fine_face_flux(fields_.flux[d], mesh_, d, "mesh::coarse_fine_flux");
-  }
-}
-
-template <int DIR>
 void Simulation::face_fluxes() {
   const auto& c = config_;
   const auto faces = interior_faces(mesh_.grid(), DIR);
@@ -410,7 +366,8 @@ void Simulation::face_fluxes() {
                            gas::GasFaceFlux<DIR, false, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,
                                                               c.muscl, c.reconstruction});
     else
-      one_gas_face_fluxes<DIR>(interior_face_range(mesh_.grid(), DIR));
+      gas::OneGasFaceFluxLauncher<DIR, false>(fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos)(
+          gas_names[DIR], interior_face_range(mesh_.grid(), DIR), c.reconstruction, c.muscl);
     take_fine_face_flux(fields_.flux[DIR], mesh_, DIR, "mesh::coarse_fine_flux");
     if (layout_.multigas()) take_fine_face_flux(fields_.A[DIR], mesh_, DIR, "mesh::coarse_fine_face_values");
     return;
@@ -433,16 +390,12 @@ void Simulation::face_fluxes() {
 }
 
 void Simulation::compute_rhs() {
+  update_primitives();
   const BlockGrid& g = mesh_.grid();
   const bool curved = is_curvilinear(g.geometry);
-  if (!primitives_current_ && !granular() && !layout_.multigas() && !mesh_.exchange().interiors.empty()) {
-    fill_ghosts_overlapping_fluxes();
-  } else {
-    update_primitives();
-    face_fluxes<0>();
-    if (g.dim > 1) face_fluxes<1>();
-    if (g.dim > 2) face_fluxes<2>();
-  }
+  face_fluxes<0>();
+  if (g.dim > 1) face_fluxes<1>();
+  if (g.dim > 2) face_fluxes<2>();
   const auto interior = interior_cells(g);
   const int nc = layout_.num_conserved();
   const auto& F = fields_.flux;

@@ -5,9 +5,8 @@
 // every dimension, direction, reconstruction and limiter. They differ only
 // where the compiler contracts a*b+c differently: within 1e-12 of a face's
 // largest flux component (the states jump by up to 1e6). Also the ghost
-// slabs (every ghost cell once, no interior cell), the split of the faces
-// into those that read no ghost and the rest, and the launchers' coverage
-// of a range.
+// slabs (every ghost cell once, no interior cell) and the launchers'
+// coverage of a range.
 #include <gtest/gtest.h>
 
 #include <Kokkos_Core.hpp>
@@ -180,47 +179,6 @@ TEST(VectorisedKernels, GhostSlabsHoldEveryGhostCellOnceAndNoInteriorCell) {
               << "dim " << dim << " cell " << i << "," << j << "," << k;
         }
   }
-}
-
-// The faces a rank computes while the halo is in flight (deep) and after
-// the ghost fill (rim): together every interior face once, and no deep
-// face's stencil (reach cells either side) touches a ghost cell. Blocks of
-// 11, 6, 5, 3 and 2 cells along the face normal (3 and 2: no deep face).
-TEST(VectorisedKernels, DeepAndRimFacesSplitTheInteriorFacesAndDeepOnesReadNoGhost) {
-  for (int dim = 1; dim <= 3; ++dim)
-    for (int n : {11, 6, 5, 3, 2})
-      for (int dir = 0; dir < dim; ++dir) {
-        gs::BlockGrid g = small_grid(dim);
-        g.cells[dir] = n;
-        const int reach = 2;
-        gs::CellRange deep, rim[2];
-        const int nrim = gs::split_interior_faces(g, dir, reach, deep, rim);
-        const gs::CellRange all = gs::interior_face_range(g, dir);
-        const int a = 3 - dir;
-        std::vector<int> seen(static_cast<size_t>(all.hi[a]), 0);
-        auto visit = [&](const gs::CellRange& r, bool is_deep) {
-          for (int q = 0; q < 4; ++q)
-            if (q != a) {
-              EXPECT_EQ(r.lo[q], all.lo[q]);
-              EXPECT_EQ(r.hi[q], all.hi[q]);
-            }
-          for (int f = r.lo[a]; f < r.hi[a]; ++f) {
-            ++seen[f];
-            // Face f lies between cells f - 1 and f; its stencil is f - reach .. f + reach - 1.
-            if (is_deep) {
-              EXPECT_GE(f - reach, g.ng) << "dim " << dim << " n " << n << " face " << f;
-              EXPECT_LT(f + reach - 1, g.ng + n) << "dim " << dim << " n " << n << " face " << f;
-            }
-          }
-        };
-        visit(deep, true);
-        for (int r = 0; r < nrim; ++r) visit(rim[r], false);
-        for (int f = all.lo[a]; f < all.hi[a]; ++f) EXPECT_EQ(seen[f], 1) << "dim " << dim << " n " << n << " face " << f;
-        EXPECT_EQ(nrim, n >= 4 ? 2 : 1);
-        if (n >= 4) {
-          EXPECT_EQ(deep.hi[a] - deep.lo[a], n + 1 - 2 * reach);
-        }
-      }
 }
 
 namespace {

@@ -96,10 +96,6 @@ class Simulation {
   void fill_nonreflecting_ghosts();
   template <int DIR>
   void face_fluxes();
-  template <int DIR>
-  void one_gas_face_fluxes(const CellRange& faces);
-  void one_gas_face_fluxes(int dir, const CellRange& faces);
-  void fill_ghosts_overlapping_fluxes();
   void compute_rhs();
   void apply_sources(double dt, bool before_transport);
   std::string describe_nonphysical_cell() const;

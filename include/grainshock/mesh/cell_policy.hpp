@@ -83,30 +83,6 @@ inline CellRange interior_face_range(const BlockGrid& g, int dir) {
 }
 inline CellPolicy interior_faces(const BlockGrid& g, int dir) { return cell_policy(interior_face_range(g, dir)); }
 
-// The interior faces normal to dir split by what their reconstruction reads
-// (`reach` cells either side of a face): the deep ones read no ghost cell,
-// so they can be computed before the ghosts are filled; the rim ones, next
-// to the block's two ends along dir, need them. Returns the number of rim
-// ranges (1 where no face is deep, then `deep` is empty).
-inline int split_interior_faces(const BlockGrid& g, int dir, int reach, CellRange& deep, CellRange rim[2]) {
-  const CellRange all = interior_face_range(g, dir);
-  const int a = 3 - dir;  // the range's index of direction dir
-  const int deep_lo = all.lo[a] + reach, deep_hi = all.hi[a] - reach;
-  deep = all;
-  if (deep_hi <= deep_lo) {
-    deep.hi[a] = deep.lo[a];
-    rim[0] = all;
-    return 1;
-  }
-  deep.lo[a] = deep_lo;
-  deep.hi[a] = deep_hi;
-  rim[0] = all;
-  rim[0].hi[a] = deep_lo;
-  rim[1] = all;
-  rim[1].lo[a] = deep_hi;
-  return 2;
-}
-
 // On the host, the rows (b, k, j) of a range in parallel, each an `omp simd`
 // loop over i, so that a functor written per cell runs on the CPU's vector
 // lanes. The functor must write only at its own (b, k, j, i) and may read
