@@ -9,10 +9,14 @@
 #
 # Mesh: 240 x 16 root cells (1.25 cm) and 2 levels (finest 3.1 mm, 4 cells
 # across the layer); the layer and 3 mm above it stay on the finest level,
-# the shock and the lifted dust refine as they go. About 4 minutes on 2
+# the shock and the lifted dust refine as they go. Blocks are 16 x 4 cells:
+# refining a block refines its whole height, so flat blocks keep the finest
+# level near the floor (16 x 16 blocks kept the lower half of the channel
+# there: 0.66 of the uniform run's cell updates to 1.5 ms, against 0.29
+# now, with the same result within 1e-4; perf/run_amr.sh). About 3 minutes on 2
 # cores. mesh.max_level=3 mesh.refine[0].level=3 (1.56 mm) took 24 minutes
-# (4751 steps, 108 288 cells at the end, 3.3e5 cell updates/s). The thesis'
-# resolution, 5 levels over 5 mm root cells (156 um finest):
+# with 16 x 16 blocks (4751 steps, 108 288 cells at the end, 3.3e5 cell
+# updates/s). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
 #   "mesh.cells=[600, 40]" mesh.block_cells=[20,20] mesh.max_level=5 mesh.refine[0].level=5
 # --check: 2.8 million cells at the start, about 4.7 GB; some 4e4 steps of
 # ~3e6 cells, ~1e11 cell updates: about 100 hours on 2 cores at 3.3e5 cell
@@ -44,7 +48,7 @@ problem:
 mesh:
   dim: 2
   cells: [240, 16]
-  block_cells: [16, 16]
+  block_cells: [16, 4]
   lower: [0.0, 0.0]
   upper: [3.0, 0.2]
   max_level: 2
