@@ -15,7 +15,6 @@ class LoadMeter {
   void end_step(int blocks);
   // Seconds per block-step; -1 where no step was measured.
   double seconds_per_block_step() const;
-  double compute_seconds() const { return busy_seconds_; }
 
  private:
   double busy_seconds_ = 0;

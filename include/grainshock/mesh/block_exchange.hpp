@@ -89,7 +89,6 @@ class ExchangeInFlight {
   void progress();
   // Waits for every message and unpacks what came into the halo copies.
   void finish();
-  bool pending() const { return messages_ != nullptr; }
 
  private:
   friend ExchangeInFlight start_exchange(const ExchangeRound&, const FieldView&, const FieldView&, int);
