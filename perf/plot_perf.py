@@ -41,13 +41,21 @@ def main(d):
 
     gran, machine = rows(os.path.join(d, "granular.csv"))
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.5))
-    allr = [r for r in gran if r["terms"] == "all"]
-    a1.plot([int(r["bins"]) for r in allr], [float(r["ns_per_cell_update"]) for r in allr], "o-")
+    builds = list(dict.fromkeys(r.get("build", "current") for r in gran))
+    width = 0.8 / len(builds)
+    for k, build in enumerate(builds):
+        mine = [r for r in gran if r.get("build", "current") == build]
+        allr = [r for r in mine if r["terms"] == "all"]
+        a1.plot([int(r["bins"]) for r in allr], [float(r["ns_per_cell_update"]) for r in allr], "o-", label=build)
+        two = [r for r in mine if r["bins"] == "2"]
+        a2.bar([t + k * width for t in range(len(two))], [float(r["ns_per_cell_update"]) for r in two], width,
+               label=build)
+        a2.set_xticks([t + 0.4 - width / 2 for t in range(len(two))])
+        a2.set_xticklabels([r["terms"] for r in two])
     a1.set_xlabel("particle bins M")
     a1.set_ylabel("ns per cell update")
     a1.set_title("cost against bins (all terms on)", fontsize=9)
-    two = [r for r in gran if r["bins"] == "2"]
-    a2.bar([r["terms"] for r in two], [float(r["ns_per_cell_update"]) for r in two])
+    a1.legend(fontsize=7)
     a2.set_ylabel("ns per cell update (M = 2)")
     a2.set_title("cost against coupling terms", fontsize=9)
     a2.tick_params(axis="x", labelsize=7, rotation=30)

@@ -32,6 +32,7 @@ add_library(grainshock_lib STATIC
   mesh/mesh.cpp
   mesh/regrid_transfer.cpp
   parallel/communicator.cpp
+  physics/bin_face_flux.cpp
   problems/initial_conditions.cpp
   state/fields.cpp
 )

@@ -18,6 +18,7 @@
 #include "grainshock/numerics/flux_divergence.hpp"
 #include "grainshock/numerics/runge_kutta.hpp"
 #include "grainshock/parallel/communicator.hpp"
+#include "grainshock/physics/coupling/bin_face_flux.hpp"
 #include "grainshock/physics/coupling/bin_hoop_pressure.hpp"
 #include "grainshock/physics/coupling/gravity_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
@@ -375,9 +376,8 @@ void Simulation::face_fluxes() {
   static const char* bin_names[3] = {"granular::ausm_flux_x", "granular::ausm_flux_y", "granular::ausm_flux_z"};
   static const char* mix_names[3] = {"gas::hllc_flux_multiphase_x", "gas::hllc_flux_multiphase_y",
                                      "gas::hllc_flux_multiphase_z"};
-  Kokkos::parallel_for(bin_names[DIR], faces,
-                       GranularFaceFlux<DIR>{fields_.W, fields_.C, fields_.flux[DIR], fields_.A[DIR], layout_, model_,
-                                             c.muscl, c.reconstruction});
+  bin_face_fluxes(bin_names[DIR], DIR, interior_face_range(mesh_.grid(), DIR), fields_.W, fields_.C, fields_.flux[DIR],
+                  fields_.A[DIR], layout_, model_, c.reconstruction, c.muscl);
   if (multigas)
     Kokkos::parallel_for(mix_names[DIR], faces,
                          gas::GasFaceFlux<DIR, true, true>{fields_.W, fields_.flux[DIR], fields_.A[DIR], layout_, c.eos,

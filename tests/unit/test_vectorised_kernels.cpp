@@ -21,28 +21,15 @@
 #include "grainshock/numerics/cfl.hpp"
 #include "grainshock/physics/gas/gas_kernels.hpp"
 #include "grainshock/physics/gas/one_gas_face_flux.hpp"
+#include "tests/support/kernel_comparison.hpp"
 
 namespace gs = grainshock;
 
 namespace {
 
-gs::BlockGrid small_grid(int dim) {
-  gs::BlockGrid g;
-  g.dim = dim;
-  const int cells[3] = {11, 6, 5};  // 11: not a multiple of any vector width
-  for (int d = 0; d < 3; ++d) {
-    g.cells[d] = d < dim ? cells[d] : 1;
-    g.blocks[d] = d < dim ? 2 : 1;
-    g.upper[d] = 1;
-    g.dx[d] = 1.0 / (g.cells[d] * g.blocks[d]);
-  }
-  g.nblocks = dim == 1 ? 2 : dim == 2 ? 4 : 8;
-  return g;
-}
-
-gs::FieldView field(const char* name, const gs::BlockGrid& g, int ncomp) {
-  return gs::FieldView(std::string(name), g.num_stored(), ncomp, g.extent(2), g.extent(1), g.extent(0));
-}
+using gs::testing::field;
+using gs::testing::small_grid;
+using gs::testing::worst_relative_difference;
 
 // Random primitives (rho, u.., p) with one cell in five a jump by a factor
 // up to 1e3, so that some MUSCL face values come out non-positive.
@@ -77,29 +64,6 @@ void fill_random_face_inputs(const gs::FieldView& A, const gs::VariableLayout& v
           h(b, vars.face_dense_volume_flux(), k, j, i) = phi;
         }
   Kokkos::deep_copy(A, h);
-}
-
-// Largest |a - b| over the faces of r, each face's difference relative to
-// the largest of its components in b (where HLLC cancels large terms, a
-// small component carries the rounding of the large ones).
-double worst_relative_difference(const gs::FieldView& a, const gs::FieldView& b, int ncomp, const gs::CellRange& r) {
-  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
-  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
-  double worst = 0;
-  for (int blk = r.lo[0]; blk < r.hi[0]; ++blk)
-    for (int k = r.lo[1]; k < r.hi[1]; ++k)
-      for (int j = r.lo[2]; j < r.hi[2]; ++j)
-        for (int i = r.lo[3]; i < r.hi[3]; ++i) {
-          double scale = 1e-300, diff = 0;
-          for (int c = 0; c < ncomp; ++c) {
-            const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
-            if (!std::isfinite(x) || !std::isfinite(y)) return INFINITY;
-            scale = std::fmax(scale, std::fabs(y));
-            diff = std::fmax(diff, std::fabs(x - y));
-          }
-          worst = std::fmax(worst, diff / scale);
-        }
-  return worst;
 }
 
 template <int DIR, bool MULTIPHASE>

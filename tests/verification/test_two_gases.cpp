@@ -112,7 +112,9 @@ void check_interface(int dim, Dust dust, double T_n2, double crossings, int cell
               "conservative %.3e, %.3e\n", dim, dust_name(dust), T_n2, q.p, q.u, c.p, c.u);
   EXPECT_LT(q.p, 1e-11) << dim << "D " << dust_name(dust);
   EXPECT_LT(q.u, 1e-11) << dim << "D " << dust_name(dust);
-  if (T_n2 != 300.0) EXPECT_GT(c.p, 1e-3) << "the conservative formulation is expected to oscillate";
+  if (T_n2 != 300.0) {
+    EXPECT_GT(c.p, 1e-3) << "the conservative formulation is expected to oscillate";
+  }
 }
 
 }  // namespace

@@ -1,13 +1,14 @@
 #pragma once
 // Kernels of a granular run (bins present): primitive recovery, cell
-// closures, AUSM+-up bin fluxes, and the non-conservative terms of
-// eq. 4.2-4.7. A gas-only run launches none of them.
+// closures, and the non-conservative terms of eq. 4.2-4.7 (the AUSM+-up
+// bin fluxes are in bin_face_flux.hpp). A gas-only run launches none of them.
 #include <Kokkos_Core.hpp>
 #include <cmath>
 
 #include "grainshock/mesh/block_grid.hpp"
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/numerics/reconstruction.hpp"
+#include "grainshock/physics/coupling/granular_model.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
 #include "grainshock/physics/gas/species_primitives.hpp"
@@ -22,29 +23,6 @@
 #include "grainshock/state/variables.hpp"
 
 namespace grainshock {
-
-// A bin with alpha below this is absent: its velocity and Theta read as 0
-// and its temperature as the gas temperature, so no division by a vanishing
-// alpha rho reaches a flux or a closure.
-constexpr double kAbsentAlpha = 1e-12;
-// A bin's edge (cloud front, layer top) is in a face's stencil where its
-// alpha varies by more than this factor across the four cells; there its
-// specific energies (Theta, T) are taken from the cells, not reconstructed
-// (GranularFaceFlux, docs/model.md "Leading edges").
-constexpr double kEdgeAlphaRatio = 2.0;
-
-// Everything the granular kernels need to know about the model.
-struct GranularModel {
-  BinSet bins;
-  double alpha_max_single = 0.65;
-  granular::RdfModel rdf = granular::RdfModel::Lebowitz;
-  granular::FrictionParams friction;  // Fr = 0 when friction is off
-  granular::DensePacking dense;
-  // Below this volume fraction on either side of a face a bin's solids
-  // pressure no longer pushes across that face (GranularFaceFlux;
-  // granular.free_surface_alpha).
-  double free_surface_alpha = 1e-6;
-};
 
 // W from U: gas (rho_g = alpha_g rho_g / alpha_g, velocity, p) and per bin
 // (alpha, velocity, Theta, T), ghosts included.
@@ -142,136 +120,6 @@ struct GranularClosures {
       }
     }
     C(b, vars.closure_compaction_speed(), k, j, i) = c_s;
-  }
-};
-
-// AUSM+-up fluxes of every bin on the faces normal to DIR (face i = lower
-// face of cell i), from MUSCL-reconstructed bin primitives and closures.
-// Also records, per face, the sum of the bins' upwinded volume fractions
-// (the gas takes alpha_g = 1 - that sum, eq. 4.1-4.3), the sum of alpha u
-// = mdot/rho_s (gas energy, eq. 4.3) and each bin's face velocity (PTE, 4.6).
-template <int DIR>
-struct GranularFaceFlux {
-  FieldView W, C, F, A;
-  VariableLayout vars;
-  GranularModel model;
-  MusclScheme muscl;
-  Reconstruction reconstruction;
-
-  KOKKOS_INLINE_FUNCTION void load(const FieldView& V, int b, int c, int k, int j, int i, double v[4]) const {
-    constexpr int di = DIR == 0, dj = DIR == 1, dk = DIR == 2;
-    for (int s = 0; s < 4; ++s) {
-      const int o = s - 2;
-      v[s] = V(b, c, k + o * dk, j + o * dj, i + o * di);
-    }
-  }
-  // Face values left (from cell i-1) and right (from cell i) of one quantity.
-  KOKKOS_INLINE_FUNCTION void face_pair(const FieldView& V, int b, int c, int k, int j, int i, double& l,
-                                        double& r, double& l1, double& r1) const {
-    double v[4];
-    load(V, b, c, k, j, i, v);
-    l1 = v[1];
-    r1 = v[2];
-    if (reconstruction == Reconstruction::Muscl) {
-      l = muscl.upper_face(v[0], v[1], v[2]);
-      r = muscl.lower_face(v[1], v[2], v[3]);
-    } else {
-      l = v[1];
-      r = v[2];
-    }
-  }
-
-  // Whether bin l's alpha varies by more than kEdgeAlphaRatio across the
-  // face's four-cell stencil (an edge of the bin, or its absence).
-  KOKKOS_INLINE_FUNCTION bool bin_edge_in_stencil(int b, int l, int k, int j, int i) const {
-    double a[4];
-    load(W, b, vars.prim_alpha(l), k, j, i, a);
-    double lo = a[0], hi = a[0];
-    for (int s = 1; s < 4; ++s) {
-      lo = fmin(lo, a[s]);
-      hi = fmax(hi, a[s]);
-    }
-    return !(lo * kEdgeAlphaRatio > hi);
-  }
-
-  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    constexpr int di = DIR == 0, dj = DIR == 1, dk = DIR == 2;
-    double cl, cr, cl1, cr1, aml, amr, aml1, amr1;
-    face_pair(C, b, vars.closure_compaction_speed(), k, j, i, cl, cr, cl1, cr1);
-    face_pair(C, b, vars.closure_alpha_max(), k, j, i, aml, amr, aml1, amr1);
-    double at_l = 0, at_r = 0;
-    for (int l = 0; l < vars.nbins; ++l) {
-      at_l += W(b, vars.prim_alpha(l), k - dk, j - dj, i - di);
-      at_r += W(b, vars.prim_alpha(l), k, j, i);
-    }
-    double alpha_face_sum = 0, alpha_u_sum = 0, dense_volume_sum = 0;
-    for (int l = 0; l < vars.nbins; ++l) {
-      granular::AusmSide L, R, L1, R1;
-      face_pair(W, b, vars.prim_alpha(l), k, j, i, L.alpha, R.alpha, L1.alpha, R1.alpha);
-      double th_l, th_r, th_l1, th_r1, T_l, T_r, T_l1, T_r1;
-      face_pair(W, b, vars.prim_theta(l), k, j, i, th_l, th_r, th_l1, th_r1);
-      face_pair(W, b, vars.prim_temperature(l), k, j, i, T_l, T_r, T_l1, T_r1);
-      // At a bin's edge the cell next to the face can lose most of its mass
-      // in a step; with Theta reconstructed apart from alpha the PTE it keeps
-      // is then no longer a mean of its neighbours' and Theta ran away
-      // (1e7 m^2/s^2 at the dense curtain's front). Cell values keep it one.
-      if (reconstruction == Reconstruction::Muscl && bin_edge_in_stencil(b, l, k, j, i)) {
-        th_l = th_l1, th_r = th_r1, T_l = T_l1, T_r = T_r1;
-      }
-      for (int d = 0; d < vars.dim; ++d)
-        face_pair(W, b, vars.prim_bin_velocity(l, d), k, j, i, L.u[d], R.u[d], L1.u[d], R1.u[d]);
-      double ps_l, ps_r, ps_l1, ps_r1, pf_l, pf_r, pf_l1, pf_r1;
-      face_pair(C, b, vars.closure_solids_pressure(l), k, j, i, ps_l, ps_r, ps_l1, ps_r1);
-      face_pair(C, b, vars.closure_friction_pressure(l), k, j, i, pf_l, pf_r, pf_l1, pf_r1);
-      // A reconstructed state that is not admissible falls back to cell values.
-      const bool ok = L.alpha >= 0.0 && R.alpha >= 0.0 && th_l >= 0.0 && th_r >= 0.0 && T_l > 0.0 && T_r > 0.0 &&
-                      ps_l >= 0.0 && ps_r >= 0.0 && pf_l >= 0.0 && pf_r >= 0.0 && cl >= 0.0 && cr >= 0.0;
-      if (!ok) {
-        L = L1;
-        R = R1;
-        th_l = th_l1, th_r = th_r1, T_l = T_l1, T_r = T_r1, ps_l = ps_l1, ps_r = ps_r1, pf_l = pf_l1, pf_r = pf_r1;
-      }
-      const double rho_s = model.bins.mat[l].density, cv = model.bins.mat[l].cv;
-      L.alpha_rho = L.alpha * rho_s;
-      R.alpha_rho = R.alpha * rho_s;
-      L.pte_specific = 1.5 * th_l;
-      R.pte_specific = 1.5 * th_r;
-      L.e_specific = cv * T_l;
-      R.e_specific = cv * T_r;
-      L.p_total = ps_l + pf_l;
-      R.p_total = ps_r + pf_r;
-      L.c_mix = ok ? cl : cl1;
-      R.c_mix = ok ? cr : cr1;
-      L.alpha_max = ok ? aml : aml1;
-      R.alpha_max = ok ? amr : amr1;
-      L.alpha_solid_total = at_l;
-      R.alpha_solid_total = at_r;
-      granular::AusmFaceFlux f;
-      granular::ausm_up_flux(L, R, DIR, model.dense, f);
-      // Free surface of a bin: AUSM's split pressure p1/2 ~ p_L/2 on a face
-      // to a cell where the bin is (nearly) absent would accelerate that
-      // cell's vanishing mass without bound (velocities of km/s, Theta 1e5 at
-      // cloud and layer edges). Near such faces the pressure part of the
-      // momentum flux fades to zero with the smaller alpha, the
-      // free-surface condition p = 0 outside; the same p1/2 still acts on
-      // both cells, so momentum stays conserved.
-      const double a_min = fmin(W(b, vars.prim_alpha(l), k - dk, j - dj, i - di), W(b, vars.prim_alpha(l), k, j, i));
-      const double a_fs = model.free_surface_alpha;
-      const double surface_share = a_min < a_fs ? fmax(a_min, 0.0) / a_fs : 1.0;
-      if (a_min < a_fs) f.momentum[DIR] -= (1.0 - surface_share) * f.p_face;
-      if (vars.force_budget) A(b, vars.face_bin_pressure(l), k, j, i) = surface_share * f.p_face;
-      F(b, vars.bin_density(l), k, j, i) = f.mass;
-      for (int d = 0; d < vars.dim; ++d) F(b, vars.bin_momentum(l, d), k, j, i) = f.momentum[d];
-      F(b, vars.bin_pte(l), k, j, i) = f.pte;
-      F(b, vars.bin_internal(l), k, j, i) = f.internal;
-      A(b, vars.face_bin_velocity(l), k, j, i) = f.u_face;
-      alpha_face_sum += f.alpha_face;
-      alpha_u_sum += f.mass / rho_s;
-      dense_volume_sum += f.dissipation / rho_s;
-    }
-    A(b, vars.face_alpha_solid(), k, j, i) = alpha_face_sum;
-    A(b, vars.face_alpha_velocity(), k, j, i) = alpha_u_sum;
-    A(b, vars.face_dense_volume_flux(), k, j, i) = dense_volume_sum;
   }
 };
 

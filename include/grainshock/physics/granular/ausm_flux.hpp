@@ -115,22 +115,27 @@ struct AusmCoefficients {
 namespace ausm_detail {
 
 // Even part h of the split Mach polynomials: M4^{+-}(M) = M/2 +- h(M).
-KOKKOS_INLINE_FUNCTION double m4_even(double M) {
+// Both branches are evaluated and one selected, so that a row of faces runs
+// on the vector lanes (also in the functions below).
+KOKKOS_FORCEINLINE_FUNCTION double m4_even(double M) {
   const double a = detail::dabs(M);
-  if (a >= 1.0) return 0.5 * a;                        // M1 of eq. 4.20
   const double m2 = M * M;
   const double q = m2 - 1.0;
-  return 0.25 * (m2 + 1.0) + kAusmBeta * q * q;        // eq. 4.21-4.22
+  const double subsonic = 0.25 * (m2 + 1.0) + kAusmBeta * q * q;  // eq. 4.21-4.22
+  return a >= 1.0 ? 0.5 * a : subsonic;                           // M1 of eq. 4.20
 }
 
 // Odd part g of the split pressure polynomials: P5^{+-}(M) = 1/2 +- g(M).
-KOKKOS_INLINE_FUNCTION double p5_odd(double M) {
-  if (M >= 1.0) return 0.5;                            // M1+/M = 1, M1-/M = 0
-  if (M <= -1.0) return -0.5;
+KOKKOS_FORCEINLINE_FUNCTION double p5_odd(double M) {
   const double m2 = M * M;
   const double q = m2 - 1.0;
-  return 0.25 * M * (3.0 - m2) + kAusmXi * M * q * q;  // eq. 4.23
+  const double subsonic = 0.25 * M * (3.0 - m2) + kAusmXi * M * q * q;  // eq. 4.23
+  // M1+/M = 1, M1-/M = 0
+  return M >= 1.0 ? 0.5 : M <= -1.0 ? -0.5 : subsonic;
 }
+
+// v where the bin is present on a side of the face, else 0.
+KOKKOS_FORCEINLINE_FUNCTION double kept_if(bool present, double v) { return present ? v : 0.0; }
 
 }  // namespace ausm_detail
 
@@ -141,15 +146,16 @@ KOKKOS_INLINE_FUNCTION double ausm_p5_minus(double M) { return 0.5 - ausm_detail
 
 // G, Kp, Ku, sigma of the dense-packing modification for the face's
 // alpha_M (max total solids fraction either side) and alpha_max.
-KOKKOS_INLINE_FUNCTION AusmCoefficients ausm_dense_coefficients(
+KOKKOS_FORCEINLINE_FUNCTION AusmCoefficients ausm_dense_coefficients(
     double alpha_M, double alpha_max, const DensePacking& dp) {
-  double G = 2.0;  // dilute limit
-  if (dp.modification_G) {
-    double zeta = 0.0;
-    if (alpha_M > dp.alpha_c)
-      zeta = (alpha_M - dp.alpha_c) / detail::dmax(alpha_max - dp.alpha_c, 1e-12);
-    G = detail::dmax(2.0 * (1.0 - dp.D * zeta * zeta), 0.0);
-  }
+  // Without the modification D = 0 gives G = 2 exactly (the dilute
+  // limit): a branch here, even on a switch of the whole run, keeps GCC from
+  // vectorising a row of faces.
+  const double D = dp.modification_G ? dp.D : 0.0;
+  const double zeta = alpha_M > dp.alpha_c
+                          ? (alpha_M - dp.alpha_c) / detail::dmax(alpha_max - dp.alpha_c, 1e-12)
+                          : 0.0;
+  const double G = detail::dmax(2.0 * (1.0 - D * zeta * zeta), 0.0);
   const double h = 1.0 - 0.5 * G;
   AusmCoefficients k;
   k.G = G;
@@ -159,24 +165,23 @@ KOKKOS_INLINE_FUNCTION AusmCoefficients ausm_dense_coefficients(
   return k;
 }
 
-KOKKOS_INLINE_FUNCTION void ausm_up_flux(const AusmSide& L, const AusmSide& R, int dir,
+// Branch-free: an absent bin's arithmetic runs on a guarded denominator and
+// its result is replaced by zeros at the end, so the values are those of the
+// early-return form and a row of faces vectorises.
+KOKKOS_FORCEINLINE_FUNCTION void ausm_up_flux(const AusmSide& L, const AusmSide& R, int dir,
                                          const DensePacking& dp, AusmFaceFlux& out) {
   const double arL = detail::nonneg(L.alpha_rho);
   const double arR = detail::nonneg(R.alpha_rho);
-
-  out.mass = 0.0;
-  out.momentum[0] = out.momentum[1] = out.momentum[2] = 0.0;
-  out.pte = out.internal = 0.0;
-  out.alpha_face = out.u_face = out.u_advect = out.p_face = out.dissipation = 0.0;
   const double ar_sum = arL + arR;
-  if (!(ar_sum > 0.0)) return;  // bin absent on both sides: exactly zero flux
+  const bool present = ar_sum > 0.0;  // else: bin absent on both sides, exactly zero flux
+  const double ar_weight = present ? ar_sum : 1.0;
 
   const double uL = L.u[dir], uR = R.u[dir];
   const double pL = L.p_total, pR = R.p_total;
 
   // eq. 4.16, weighted by this bin's alpha rho.
   const double cL = detail::nonneg(L.c_mix), cR = detail::nonneg(R.c_mix);
-  const double c_raw = sqrt((arL * cL * cL + arR * cR * cR) / ar_sum);
+  const double c_raw = sqrt((arL * cL * cL + arR * cR * cR) / ar_weight);
   const double c12 = c_raw + kAusmEps;
 
   // eq. 4.19
@@ -200,10 +205,10 @@ KOKKOS_INLINE_FUNCTION void ausm_up_flux(const AusmSide& L, const AusmSide& R, i
                      k.Ku * kAusmFa * c_raw * (0.5 + gL) * (0.5 - gR) * ar_sum * (uR - uL);
 
   // Extra dissipation F (HO16 / PHYSICS.md); c_raw = 0 -> F = 0.
-  double F = 0.0;
-  if (dp.dissipation_F && c_raw > 0.0 && alpha_max > 0.0) {  // alpha_M >= 0 (nonneg)
-    F = c_raw * (1.0 + detail::dabs(M12) * (1.0 - 0.5 * k.G)) * (alpha_M / alpha_max) * 0.5 * (arL - arR);
-  }
+  const bool dissipating = dp.dissipation_F && c_raw > 0.0 && alpha_max > 0.0;  // alpha_M >= 0 (nonneg)
+  const double F = dissipating ? c_raw * (1.0 + detail::dabs(M12) * (1.0 - 0.5 * k.G)) *
+                                     (alpha_M / (alpha_max > 0.0 ? alpha_max : 1.0)) * 0.5 * (arL - arR)
+                               : 0.0;
 
   // eq. 4.15: alpha rho (and alpha_face) upwinded by the sign of M12.
   const bool up_left = M12 >= 0.0;
@@ -211,17 +216,18 @@ KOKKOS_INLINE_FUNCTION void ausm_up_flux(const AusmSide& L, const AusmSide& R, i
   const double mdot = U12 * ar_up + F;
 
   // eq. 4.14: Psi upwinded by the sign of mdot.
-  const AusmSide& P = (mdot >= 0.0) ? L : R;
-  out.mass = mdot;
-  for (int m = 0; m < 3; ++m) out.momentum[m] = mdot * P.u[m];
-  out.momentum[dir] += p12;
-  out.pte = mdot * P.pte_specific;
-  out.internal = mdot * P.e_specific;
-  out.alpha_face = detail::nonneg(up_left ? L.alpha : R.alpha);
-  out.u_face = P.u[dir];
-  out.u_advect = U12;
-  out.p_face = p12;
-  out.dissipation = F;
+  const bool psi_left = mdot >= 0.0;
+  using ausm_detail::kept_if;
+  out.mass = kept_if(present, mdot);
+  for (int m = 0; m < 3; ++m) out.momentum[m] = kept_if(present, mdot * (psi_left ? L.u[m] : R.u[m]));
+  out.momentum[dir] = kept_if(present, out.momentum[dir] + p12);
+  out.pte = kept_if(present, mdot * (psi_left ? L.pte_specific : R.pte_specific));
+  out.internal = kept_if(present, mdot * (psi_left ? L.e_specific : R.e_specific));
+  out.alpha_face = kept_if(present, detail::nonneg(up_left ? L.alpha : R.alpha));
+  out.u_face = kept_if(present, psi_left ? uL : uR);
+  out.u_advect = kept_if(present, U12);
+  out.p_face = kept_if(present, p12);
+  out.dissipation = kept_if(present, F);
 }
 
 // Signal speed of the dense-packing dissipation F in a cell, for the time

@@ -1,0 +1,56 @@
+#pragma once
+// Helpers of the tests that hold a specialised kernel against the general
+// one it replaces: a small multi-block grid whose rows are no multiple of a
+// vector width, fields on it, and the largest per-face difference.
+#include <Kokkos_Core.hpp>
+#include <cmath>
+#include <string>
+
+#include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/cell_policy.hpp"
+#include "grainshock/state/fields.hpp"
+
+namespace grainshock::testing {
+
+inline BlockGrid small_grid(int dim) {
+  BlockGrid g;
+  g.dim = dim;
+  const int cells[3] = {11, 6, 5};  // 11: not a multiple of any vector width
+  for (int d = 0; d < 3; ++d) {
+    g.cells[d] = d < dim ? cells[d] : 1;
+    g.blocks[d] = d < dim ? 2 : 1;
+    g.upper[d] = 1;
+    g.dx[d] = 1.0 / (g.cells[d] * g.blocks[d]);
+  }
+  g.nblocks = dim == 1 ? 2 : dim == 2 ? 4 : 8;
+  return g;
+}
+
+inline FieldView field(const char* name, const BlockGrid& g, int ncomp) {
+  return FieldView(std::string(name), g.num_stored(), ncomp, g.extent(2), g.extent(1), g.extent(0));
+}
+
+// Largest |a - b| over the faces of r, each face's difference relative to
+// the largest of its components in b (where HLLC cancels large terms, a
+// small component carries the rounding of the large ones).
+inline double worst_relative_difference(const FieldView& a, const FieldView& b, int ncomp, const CellRange& r) {
+  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+  double worst = 0;
+  for (int blk = r.lo[0]; blk < r.hi[0]; ++blk)
+    for (int k = r.lo[1]; k < r.hi[1]; ++k)
+      for (int j = r.lo[2]; j < r.hi[2]; ++j)
+        for (int i = r.lo[3]; i < r.hi[3]; ++i) {
+          double scale = 1e-300, diff = 0;
+          for (int c = 0; c < ncomp; ++c) {
+            const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
+            if (!std::isfinite(x) || !std::isfinite(y)) return INFINITY;
+            scale = std::fmax(scale, std::fabs(y));
+            diff = std::fmax(diff, std::fabs(x - y));
+          }
+          worst = std::fmax(worst, diff / scale);
+        }
+  return worst;
+}
+
+}  // namespace grainshock::testing
