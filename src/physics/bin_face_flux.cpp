@@ -1,7 +1,7 @@
 // The instances of BinFaceFlux a run can launch: dimension, direction,
 // reconstruction and limiter from the run, the bin count through
-// with_bin_count. In a file of its own: the 84 instances would double the
-// compile time of the driver.
+// with_bin_count<8>. In a file of its own: its 216 instances take longer to
+// compile than the rest of the driver.
 #include "grainshock/physics/coupling/bin_face_flux.hpp"
 
 #include "grainshock/physics/granular/bin_count.hpp"
@@ -21,7 +21,7 @@ struct BinFaceFluxArguments {
 
 template <int DIM, int DIR, Reconstruction REC, Limiter LIM>
 void launch(const BinFaceFluxArguments& a) {
-  with_bin_count(a.vars.nbins, [&](auto nb) {
+  with_bin_count<8>(a.vars.nbins, [&](auto nb) {
     parallel_for_vectorised(a.name, a.faces,
                             BinFaceFlux<DIM, DIR, REC, LIM, decltype(nb)::value>{a.W, a.C, a.F, a.A, a.vars, a.model,
                                                                                 a.muscl.with<LIM>()});

@@ -21,7 +21,12 @@ TEST(BinCount, EachCommonCountGetsItsConstantAndOthersTheRunTimeKernel) {
     int got = -1;
     gs::with_bin_count(n, [&](auto nb) { got = decltype(nb)::value; });
     EXPECT_EQ(got, n <= 4 ? n : 0) << n;
+    gs::with_bin_count<8>(n, [&](auto nb) { got = decltype(nb)::value; });
+    EXPECT_EQ(got, n) << n;
   }
+  int got = -1;
+  gs::with_bin_count<8>(9, [&](auto nb) { got = decltype(nb)::value; });
+  EXPECT_EQ(got, 0);
 }
 
 namespace {

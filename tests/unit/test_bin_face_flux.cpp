@@ -1,5 +1,5 @@
 // The bin face fluxes compiled for a fixed bin count (BinFaceFlux<..., NB>,
-// what bin_face_fluxes launches for 1..4 bins) against the run-time count
+// what bin_face_fluxes launches for 1..8 bins) against the run-time count
 // (NB = 0): random polydisperse states from absent bins to near packing,
 // with jumps large enough that reconstructions go negative (the
 // first-order fallback) and bin edges in the stencils, in every dimension,
@@ -33,7 +33,7 @@ using gs::testing::small_grid;
 gs::GranularModel model_of(int n) {
   gs::GranularModel model;
   model.bins.n = n;
-  const double diameters[5] = {5e-6, 40e-6, 120e-6, 400e-6, 80e-6};
+  const double diameters[8] = {5e-6, 40e-6, 120e-6, 400e-6, 80e-6, 10e-6, 250e-6, 60e-6};
   for (int l = 0; l < n; ++l) model.bins.mat[l] = {diameters[l], 1500.0 + 400.0 * l, 0.9 - 0.05 * l, 800.0 + 50 * l};
   model.friction.Fr = 0.1;
   model.friction.alpha_c = 0.5;
@@ -185,6 +185,8 @@ TEST(BinFaceFlux, FixedBinCountsEqualTheRunTimeCountInEveryDimensionAndScheme) {
   compare_every_direction<2>();
   compare_every_direction<3>();
   compare_every_direction<4>();
+  compare_every_direction<5>();
+  compare_every_direction<8>();
 }
 
 TEST(BinFaceFlux, BinAbsentOnBothSidesHasExactlyZeroFlux) {

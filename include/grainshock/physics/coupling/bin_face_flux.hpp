@@ -229,7 +229,7 @@ struct BinFaceFlux {
 };
 
 // The bins' fluxes on the faces normal to dir in `faces`, by the instance
-// for the run's dimension, reconstruction, limiter and bin count (1..4;
+// for the run's dimension, reconstruction, limiter and bin count (1..8;
 // more bins take the run-time count).
 void bin_face_fluxes(const std::string& name, int dir, const CellRange& faces, const FieldView& W,
                      const FieldView& C, const FieldView& F, const FieldView& A, const VariableLayout& vars,
