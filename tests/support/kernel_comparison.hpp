@@ -30,6 +30,16 @@ inline FieldView field(const char* name, const BlockGrid& g, int ncomp) {
   return FieldView(std::string(name), g.num_stored(), ncomp, g.extent(2), g.extent(1), g.extent(0));
 }
 
+// f(b, k, j, i) for every stored cell of a host copy of a field, in storage
+// order (the order the random fills draw their numbers in).
+template <class Mirror, class F>
+void for_each_stored_cell(const Mirror& h, F&& f) {
+  for (size_t b = 0; b < h.extent(0); ++b)
+    for (size_t k = 0; k < h.extent(2); ++k)
+      for (size_t j = 0; j < h.extent(3); ++j)
+        for (size_t i = 0; i < h.extent(4); ++i) f(b, k, j, i);
+}
+
 // Largest |a - b| over the faces of r, each face's difference relative to
 // the largest of its components in b (where HLLC cancels large terms, a
 // small component carries the rounding of the large ones).

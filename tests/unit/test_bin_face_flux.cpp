@@ -50,25 +50,22 @@ void fill_random_bins(const gs::FieldView& W, const gs::FieldView& C, const gs::
   auto c = Kokkos::create_mirror_view(C);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (size_t b = 0; b < w.extent(0); ++b)
-    for (size_t k = 0; k < w.extent(2); ++k)
-      for (size_t j = 0; j < w.extent(3); ++j)
-        for (size_t i = 0; i < w.extent(4); ++i) {
-          const double total = 0.64 * unit(rng);
-          const double jump = unit(rng) < 0.2 ? 1e-3 + unit(rng) : 1.0;
-          for (int l = 0; l < vars.nbins; ++l) {
-            const bool absent = unit(rng) < 0.2;
-            w(b, vars.prim_alpha(l), k, j, i) = absent ? 0.0 : jump * total / vars.nbins * (0.5 + unit(rng));
-            for (int d = 0; d < vars.dim; ++d)
-              w(b, vars.prim_bin_velocity(l, d), k, j, i) = absent ? 0.0 : 100.0 * (unit(rng) - 0.5);
-            w(b, vars.prim_theta(l), k, j, i) = absent || unit(rng) < 0.1 ? 0.0 : 50.0 * unit(rng) * jump;
-            w(b, vars.prim_temperature(l), k, j, i) = 300.0 + 300.0 * unit(rng) * jump;
-            c(b, vars.closure_solids_pressure(l), k, j, i) = absent ? 0.0 : 1e5 * unit(rng) * jump;
-            c(b, vars.closure_friction_pressure(l), k, j, i) = total > 0.5 ? 1e4 * unit(rng) : 0.0;
-          }
-          c(b, vars.closure_compaction_speed(), k, j, i) = unit(rng) < 0.1 ? 0.0 : 300.0 * unit(rng);
-          c(b, vars.closure_alpha_max(), k, j, i) = 0.6 + 0.06 * unit(rng);
-        }
+  gs::testing::for_each_stored_cell(w, [&](size_t b, size_t k, size_t j, size_t i) {
+    const double total = 0.64 * unit(rng);
+    const double jump = unit(rng) < 0.2 ? 1e-3 + unit(rng) : 1.0;
+    for (int l = 0; l < vars.nbins; ++l) {
+      const bool absent = unit(rng) < 0.2;
+      w(b, vars.prim_alpha(l), k, j, i) = absent ? 0.0 : jump * total / vars.nbins * (0.5 + unit(rng));
+      for (int d = 0; d < vars.dim; ++d)
+        w(b, vars.prim_bin_velocity(l, d), k, j, i) = absent ? 0.0 : 100.0 * (unit(rng) - 0.5);
+      w(b, vars.prim_theta(l), k, j, i) = absent || unit(rng) < 0.1 ? 0.0 : 50.0 * unit(rng) * jump;
+      w(b, vars.prim_temperature(l), k, j, i) = 300.0 + 300.0 * unit(rng) * jump;
+      c(b, vars.closure_solids_pressure(l), k, j, i) = absent ? 0.0 : 1e5 * unit(rng) * jump;
+      c(b, vars.closure_friction_pressure(l), k, j, i) = total > 0.5 ? 1e4 * unit(rng) : 0.0;
+    }
+    c(b, vars.closure_compaction_speed(), k, j, i) = unit(rng) < 0.1 ? 0.0 : 300.0 * unit(rng);
+    c(b, vars.closure_alpha_max(), k, j, i) = 0.6 + 0.06 * unit(rng);
+  });
   Kokkos::deep_copy(W, w);
   Kokkos::deep_copy(C, c);
 }

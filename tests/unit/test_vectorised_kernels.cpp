@@ -37,15 +37,12 @@ void fill_random_primitives(const gs::FieldView& W, int dim, unsigned seed) {
   auto h = Kokkos::create_mirror_view(W);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (size_t b = 0; b < h.extent(0); ++b)
-    for (size_t k = 0; k < h.extent(2); ++k)
-      for (size_t j = 0; j < h.extent(3); ++j)
-        for (size_t i = 0; i < h.extent(4); ++i) {
-          const bool jump = unit(rng) < 0.2;
-          h(b, 0, k, j, i) = (0.2 + unit(rng)) * (jump ? 1e-3 + 1e3 * unit(rng) : 1.0);
-          for (int d = 0; d < dim; ++d) h(b, 1 + d, k, j, i) = 4.0 * (unit(rng) - 0.5);
-          h(b, dim + 1, k, j, i) = (0.1 + unit(rng)) * (jump ? 1e-3 + 1e3 * unit(rng) : 1.0);
-        }
+  gs::testing::for_each_stored_cell(h, [&](size_t b, size_t k, size_t j, size_t i) {
+    const bool jump = unit(rng) < 0.2;
+    h(b, 0, k, j, i) = (0.2 + unit(rng)) * (jump ? 1e-3 + 1e3 * unit(rng) : 1.0);
+    for (int d = 0; d < dim; ++d) h(b, 1 + d, k, j, i) = 4.0 * (unit(rng) - 0.5);
+    h(b, dim + 1, k, j, i) = (0.1 + unit(rng)) * (jump ? 1e-3 + 1e3 * unit(rng) : 1.0);
+  });
   Kokkos::deep_copy(W, h);
 }
 
@@ -55,14 +52,11 @@ void fill_random_face_inputs(const gs::FieldView& A, const gs::VariableLayout& v
   auto h = Kokkos::create_mirror_view(A);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (size_t b = 0; b < h.extent(0); ++b)
-    for (size_t k = 0; k < h.extent(2); ++k)
-      for (size_t j = 0; j < h.extent(3); ++j)
-        for (size_t i = 0; i < h.extent(4); ++i) {
-          h(b, vars.face_alpha_solid(), k, j, i) = 0.6 * unit(rng);
-          const double phi = unit(rng) < 0.33 ? 0.0 : 0.2 * (unit(rng) - 0.5);
-          h(b, vars.face_dense_volume_flux(), k, j, i) = phi;
-        }
+  gs::testing::for_each_stored_cell(h, [&](size_t b, size_t k, size_t j, size_t i) {
+    h(b, vars.face_alpha_solid(), k, j, i) = 0.6 * unit(rng);
+    const double phi = unit(rng) < 0.33 ? 0.0 : 0.2 * (unit(rng) - 0.5);
+    h(b, vars.face_dense_volume_flux(), k, j, i) = phi;
+  });
   Kokkos::deep_copy(A, h);
 }
 

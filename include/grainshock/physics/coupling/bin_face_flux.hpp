@@ -202,7 +202,6 @@ struct BinFaceFlux {
     const long s = neighbour_stride(W, DIR);
     const FaceValues c_mix = nonnegative_face_values(C, vars.closure_compaction_speed(), b, k, j, i, s);
     const FaceValues alpha_max = face_values(C, vars.closure_alpha_max(), b, k, j, i, s);
-    const int n = NB > 0 ? NB : vars.nbins;
     double at_l = 0, at_r = 0;
     BinFaceSums sums;
     if constexpr (NB > 0) {
@@ -215,6 +214,7 @@ struct BinFaceFlux {
       GS_UNROLL
       for (int l = 0; l < NB; ++l) bin_flux(l, c_mix, alpha_max, at_l, at_r, b, k, j, i, s, sums);
     } else {
+      const int n = vars.nbins;
       for (int l = 0; l < n; ++l) {
         const double* a = row_of(W, b, vars.prim_alpha(l), k, j);
         at_l += a[i - s];
