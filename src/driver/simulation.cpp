@@ -492,9 +492,11 @@ void Simulation::advance(double dt) {
 // Half a step of sources before the transport step and half after, in
 // mirrored order (S_Theta S_qD | H | S_qD S_Theta): symmetric Strang splitting.
 void Simulation::apply_sources(double dt, bool before_transport) {
-  Kokkos::parallel_for("granular::sources", interior_cells(mesh_.grid()),
-                       GranularSources{fields_.U, layout_, config_.eos, config_.species, sources_, dt,
-                                       before_transport});
+  with_bin_count(layout_.nbins, [&](auto nb) {
+    Kokkos::parallel_for("granular::sources", interior_cells(mesh_.grid()),
+                         GranularSources<decltype(nb)::value>{fields_.U, layout_, config_.eos, config_.species,
+                                                              sources_, dt, before_transport});
+  });
   primitives_current_ = false;
 }
 

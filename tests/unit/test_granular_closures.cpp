@@ -7,6 +7,7 @@
 #include <Kokkos_Core.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "grainshock/physics/granular/bin_arrays.hpp"
 #include "grainshock/physics/granular/compaction_speed.hpp"
@@ -310,7 +311,7 @@ TEST(GranularMaxPacking, EightyTenMicronFiftyFifty) {
   const double v = gg::yu_standish_max_packing(a, d, 0.65, 2);
   EXPECT_NEAR(v, 0.755, 2e-3);
   EXPECT_NEAR(v, 0.7550600039062217, 1e-12);
-  // bin order must not matter (the closure sorts coarse -> fine)
+  // bin order must not matter (each pair is oriented by size)
   const double a2[2] = {0.25, 0.25}, d2[2] = {10e-6, 80e-6};
   EXPECT_NEAR(gg::yu_standish_max_packing(a2, d2, 0.65, 2), 0.7550600039062217, 1e-12);
   // only fractions matter, not alpha_t
@@ -334,6 +335,47 @@ TEST(GranularMaxPacking, EightyTenMicronSeventyThirty) {
 TEST(GranularMaxPacking, ThreeSizesHandValue) {
   const double a[3] = {0.1, 0.2, 0.1}, d[3] = {40e-6, 80e-6, 10e-6};
   EXPECT_NEAR(gg::yu_standish_max_packing(a, d, 0.65, 3), 0.7827939177590388, 1e-12);
+}
+
+// The table a run builds once (coefficients of the sizes only) against the
+// formula written out pair by pair for each cell, on random mixtures of
+// five sizes from 5 to 400 um (pairs on both sides of r = 0.741), absent
+// bins included, with per-bin single-size limits.
+double yu_standish_pair_by_pair(const double* alpha, const double* d, const double* am, int n) {
+  double at = 0;
+  for (int l = 0; l < n; ++l) at += std::fmax(alpha[l], 0.0);
+  double result = 1.0, fallback = 1.0;
+  bool any = false;
+  for (int i = 0; i < n; ++i) {
+    fallback = std::fmin(fallback, am[i]);
+    double sum = 0;
+    for (int j = 0; j < n; ++j) {
+      if (j == i || !(alpha[j] > 0.0)) continue;
+      const double r = std::fmin(d[i], d[j]) / std::fmax(d[i], d[j]);
+      if (r >= 0.741) continue;
+      const double p = am[i] + am[i] * (1 - am[i]) * (1 - 2.35 * r + 1.35 * r * r);
+      const double f = (1 - r * r) / (2 - am[i]);
+      const double X = d[j] > d[i] ? f : 1 - f;
+      sum += (1 - am[i] / p) * (alpha[j] / at) / X;
+    }
+    if (1 - sum <= 1e-12) continue;
+    result = std::fmin(result, am[i] / (1 - sum));
+    any = true;
+  }
+  return any ? result : fallback;
+}
+
+TEST(GranularMaxPacking, TableBuiltOnceServesEveryCell) {
+  const double d[5] = {40e-6, 400e-6, 5e-6, 120e-6, 35e-6}, am[5] = {0.65, 0.63, 0.64, 0.65, 0.62};
+  const auto table = gg::make_packing_table(d, am, 5);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int cell = 0; cell < 2000; ++cell) {
+    double a[5];
+    for (double& x : a) x = unit(rng) < 0.2 ? 0.0 : 0.12 * unit(rng);
+    const double expected = yu_standish_pair_by_pair(a, d, am, 5);
+    EXPECT_NEAR(gg::yu_standish_max_packing(table, a), expected, 1e-14 * expected) << cell;
+  }
 }
 
 // Absent bins: only present sizes count; no solids at all -> single-size

@@ -65,7 +65,7 @@ MixtureCell run_kernel(const DenseCell& s, double dt, bool pte_first) {
   h(0, v.bin_internal(0), 0, 0, 0) = s.c.bin[0].internal;
   Kokkos::deep_copy(U, h);
   Kokkos::parallel_for("test::one_cell_sources", Kokkos::MDRangePolicy<Kokkos::Rank<4>>({0, 0, 0, 0}, {1, 1, 1, 1}),
-                       grainshock::GranularSources{U, v, s.eos, grainshock::gas::single_gas(s.eos), s.model, dt, pte_first});
+                       grainshock::GranularSources<1>{U, v, s.eos, grainshock::gas::single_gas(s.eos), s.model, dt, pte_first});
   Kokkos::deep_copy(h, U);
   MixtureCell out = s.c;
   out.gas.momentum[0] = h(0, v.gas_momentum(0), 0, 0, 0);

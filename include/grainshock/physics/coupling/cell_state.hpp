@@ -15,11 +15,20 @@ struct BinCell {
   double alpha_rho = 0, momentum[3] = {0, 0, 0}, pte = 0, internal = 0;
 };
 
-struct MixtureCell {
+// A cell with NB bins fixed at compile time (its arrays and the loops of
+// the source integrators sized to NB), or NB = 0: room for kMaxBins and the
+// count in `nbins` (the generic fallback, and what tests and diagnostics use).
+template <int NB>
+constexpr int bin_capacity = NB > 0 ? NB : granular::kMaxBins;
+
+template <int NB>
+struct MixtureCellOf {
+  static_assert(NB >= 0 && NB <= granular::kMaxBins, "a count of bins");
   GasCell gas;
-  BinCell bin[granular::kMaxBins];
-  int nbins = 0;
+  BinCell bin[bin_capacity<NB>];
+  int nbins = NB;
 };
+using MixtureCell = MixtureCellOf<0>;
 
 // Constant material properties of a bin.
 struct BinMaterial {

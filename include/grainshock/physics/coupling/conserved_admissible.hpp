@@ -8,6 +8,7 @@
 // KeepAdmissible), reading the conserved variables in place.
 #include <Kokkos_Core.hpp>
 
+#include "grainshock/physics/coupling/granular_model.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
 #include "grainshock/physics/granular/max_packing.hpp"
@@ -21,19 +22,19 @@ struct ConservedStateAdmissible {
   gas::IdealGas eos;
   BinSet bins;
   double alpha_max_single = 0.65;
+  granular::PackingTable<> packing = packing_table_of(bins, alpha_max_single);
 
   KOKKOS_INLINE_FUNCTION bool operator()(const FieldView& U, int b, int k, int j, int i) const {
-    double alpha[granular::kMaxBins], d[granular::kMaxBins], alpha_s = 0;
+    double alpha[granular::kMaxBins], alpha_s = 0;
     for (int l = 0; l < vars.nbins; ++l) {
       const double arho = U(b, vars.bin_density(l), k, j, i);
       if (!(arho >= 0.0)) return false;
       alpha[l] = arho / bins.mat[l].density;
-      d[l] = bins.mat[l].diameter;
       alpha_s += alpha[l];
       if (arho > 0.0 && (!(U(b, vars.bin_pte(l), k, j, i) >= 0.0) || !(U(b, vars.bin_internal(l), k, j, i) > 0.0)))
         return false;
     }
-    if (vars.nbins > 0 && !(alpha_s < granular::yu_standish_max_packing(alpha, d, alpha_max_single, vars.nbins)))
+    if (vars.nbins > 0 && !(alpha_s < granular::yu_standish_max_packing(packing, alpha)))
       return false;
     const double alpha_g = 1.0 - alpha_s;
     const double arho_g = U(b, vars.gas_density(), k, j, i);

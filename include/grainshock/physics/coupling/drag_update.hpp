@@ -87,14 +87,16 @@ KOKKOS_INLINE_FUNCTION void drag_pair_update(double m_a, double* p_a,
 // so no step subtracts (the diagonal is s_i + sum_j w_ij). The back
 // substitution v_k = (b_k + sum_j w_kj v_j)/(s_k + sum_j w_kj) is then an
 // explicit weighted mean. Accurate for any ratio of K dt to m (1e250 and up).
-// Inputs: n nodes (<= kMaxDragNodes), m[n] > 0, p[n][3] (first `dim`
-// components used; replaced by the new momenta), w[n][n] (overwritten).
+// Inputs: n nodes (<= N, the capacity of the caller's arrays), m[n] > 0,
+// p[n][3] (first `dim` components used; replaced by the new momenta),
+// w[n][n] (overwritten).
+template <int N>
 KOKKOS_INLINE_FUNCTION void coupled_drag_update(int n, const double* m,
                                                 double (*p)[3],
-                                                double (*w)[kMaxDragNodes],
+                                                double (*w)[N],
                                                 int dim) {
   if (n < 2) return;
-  double s[kMaxDragNodes], D[kMaxDragNodes], b[kMaxDragNodes][3];
+  double s[N], D[N], b[N][3];
   double p_old_sum[3] = {0.0, 0.0, 0.0};
   int heaviest = 0;
   for (int i = 0; i < n; ++i) {
@@ -120,7 +122,7 @@ KOKKOS_INLINE_FUNCTION void coupled_drag_update(int n, const double* m,
     }
   }
   // Back substitution: v_k as a weighted mean; p = m v.
-  double v[kMaxDragNodes][3];
+  double v[N][3];
   for (int k = n - 1; k >= 0; --k) {
     for (int c = 0; c < dim; ++c) {
       double num = b[k][c];

@@ -5,6 +5,7 @@
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/granular/ausm_flux.hpp"
 #include "grainshock/physics/granular/friction.hpp"
+#include "grainshock/physics/granular/max_packing.hpp"
 #include "grainshock/physics/granular/radial_distribution.hpp"
 
 namespace grainshock {
@@ -31,5 +32,18 @@ struct GranularModel {
   // granular.free_surface_alpha).
   double free_surface_alpha = 1e-6;
 };
+
+// The Yu-Standish coefficients of a run's bins (one single-size limit for
+// all), built on the host once per launch for the kernels that need the
+// mixture's packing limit.
+template <int CAP = granular::kMaxBins>
+KOKKOS_INLINE_FUNCTION granular::PackingTable<CAP> packing_table_of(const BinSet& bins, double alpha_max_single) {
+  double d[granular::kMaxBins], am[granular::kMaxBins];
+  for (int l = 0; l < bins.n; ++l) {
+    d[l] = bins.mat[l].diameter;
+    am[l] = alpha_max_single;
+  }
+  return granular::make_packing_table<CAP>(d, am, bins.n);
+}
 
 }  // namespace grainshock

@@ -124,31 +124,63 @@ KOKKOS_INLINE_FUNCTION int clamp_dim(int dim) {
 KOKKOS_INLINE_FUNCTION int clamp_nbins(int n) {
   return n < 0 ? 0 : (n > granular::kMaxBins ? granular::kMaxBins : n);
 }
+// The bins a cell holds: NB when fixed at compile time (so loops over bins
+// unroll), else the cell's run-time count.
+template <int NB>
+KOKKOS_INLINE_FUNCTION int cell_bin_count(const MixtureCellOf<NB>& c) {
+  if constexpr (NB > 0) {
+    return NB;
+  } else {
+    return clamp_nbins(c.nbins);
+  }
+}
+
+// Pr^(1/3) of Gunn's Nusselt number, Pr = cp mu/lambda. The same for every
+// bin of a cell, and for a whole run with one gas: the source kernel takes
+// it once.
+KOKKOS_INLINE_FUNCTION double gas_prandtl_cbrt(const GasTransport& tr,
+                                               const IdealGas& eos) {
+  return granular::prandtl_cbrt(gas_cp(tr, eos) * tr.viscosity /
+                                tr.conductivity);
+}
 
 // Primitive quantities the coefficients need, taken once at the start of a
-// sub-step (the "state 0" of 4.33-4.47).
-struct FrozenState {
-  int nbins = 0, dim = 1;
+// sub-step (the "state 0" of 4.33-4.47). The per-bin arrays are sized to NB
+// (bin_capacity) and set by freeze_state for the cell's bins only.
+template <int NB>
+struct FrozenStateOf {
+  int nbins = NB, dim = 1;
   bool gas = false;
   double m_g = 0.0;      // alpha_g rho_g
   double alpha_g = 1.0;  // 1 - sum alpha_l, floored at kAlphaGasFloor
   double rho_g = 0.0;    // gas material density
+  double voidage_factor = 1.0;  // Gidaspow's alpha_g^2.65, once per cell
   double v_g[3] = {0.0, 0.0, 0.0};
-  bool present[granular::kMaxBins] = {};
-  double alpha[granular::kMaxBins] = {};
-  double d[granular::kMaxBins] = {};
-  double v[granular::kMaxBins][3] = {};
+  bool present[bin_capacity<NB>];
+  double alpha[bin_capacity<NB>];
+  double d[bin_capacity<NB>];
+  double v[bin_capacity<NB>][3];
   double sum_a_over_d = 0.0;  // sum_q alpha_q/d_q (for g0)
-};
 
-KOKKOS_INLINE_FUNCTION void freeze_state(const MixtureCell& c,
+  KOKKOS_INLINE_FUNCTION int count() const {
+    if constexpr (NB > 0) {
+      return NB;
+    } else {
+      return nbins;
+    }
+  }
+};
+using FrozenState = FrozenStateOf<0>;
+
+template <int NB>
+KOKKOS_INLINE_FUNCTION void freeze_state(const MixtureCellOf<NB>& c,
                                          const BinMaterial* mat, int dim,
-                                         FrozenState& f) {
-  f.nbins = clamp_nbins(c.nbins);
+                                         FrozenStateOf<NB>& f) {
+  f.nbins = cell_bin_count(c);
   f.dim = clamp_dim(dim);
   double alpha_t = 0.0;
   f.sum_a_over_d = 0.0;
-  for (int l = 0; l < f.nbins; ++l) {
+  for (int l = 0; l < f.count(); ++l) {
     const double rho = mat[l].density;
     const double a =
         rho > 0.0 ? granular::detail::nonneg(c.bin[l].alpha_rho / rho) : 0.0;
@@ -163,6 +195,7 @@ KOKKOS_INLINE_FUNCTION void freeze_state(const MixtureCell& c,
                       : 0.0;
   }
   f.alpha_g = granular::rdf_gas_fraction(alpha_t);
+  f.voidage_factor = granular::gidaspow_voidage_factor(f.alpha_g);
   f.gas = gas_present(c.gas);
   f.m_g = c.gas.alpha_rho;
   f.rho_g = f.gas ? f.m_g / f.alpha_g : 0.0;
@@ -180,17 +213,19 @@ KOKKOS_INLINE_FUNCTION double slip_speed(const double* a, const double* b,
 // Frozen coefficients. The bins must be present and (for the gas ones) the
 // gas too; the closures are those of include/grainshock/physics/granular.
 // Gidaspow K_gm (3.39-3.42, corrected Cd switch).
+template <int NB>
 KOKKOS_INLINE_FUNCTION double gas_bin_drag_coefficient(
-    const FrozenState& f, const BinMaterial* mat, const GasTransport& tr,
+    const FrozenStateOf<NB>& f, const BinMaterial* mat, const GasTransport& tr,
     int l) {
   return granular::gidaspow_exchange_coefficient(
-      f.alpha_g, f.alpha[l], f.rho_g, tr.viscosity, mat[l].diameter,
+      f.alpha_g, f.voidage_factor, f.alpha[l], f.rho_g, tr.viscosity, mat[l].diameter,
       slip_speed(f.v_g, f.v[l], f.dim));
 }
 // Syamlal K_lm (5.3, with the leading factor 3 that 3.46 lacks); C_fr = 0, no
 // Gera term; e_lm from granular/pair_restitution.hpp.
+template <int NB>
 KOKKOS_INLINE_FUNCTION double bin_bin_drag_coefficient(
-    const FrozenState& f, const BinMaterial* mat, const SourceSwitches& sw,
+    const FrozenStateOf<NB>& f, const BinMaterial* mat, const SourceSwitches& sw,
     int l, int m) {
   const double g0 = granular::radial_distribution(
       sw.rdf, f.alpha_g, f.sum_a_over_d, mat[l].diameter, mat[m].diameter);
@@ -200,16 +235,21 @@ KOKKOS_INLINE_FUNCTION double bin_bin_drag_coefficient(
       slip_speed(f.v[l], f.v[m], f.dim));
 }
 // Gunn h_m (3.50-3.53), Re of 3.53 with the gas material density,
-// Pr = cp mu/lambda.
+// pr13 = gas_prandtl_cbrt(tr, eos).
+template <int NB>
 KOKKOS_INLINE_FUNCTION double gas_bin_heat_coefficient(
-    const FrozenState& f, const BinMaterial* mat, const IdealGas& eos,
-    const GasTransport& tr, int l) {
+    const FrozenStateOf<NB>& f, const BinMaterial* mat, const GasTransport& tr,
+    double pr13, int l) {
   const double re = granular::particle_reynolds(
       f.rho_g, slip_speed(f.v_g, f.v[l], f.dim), mat[l].diameter,
       tr.viscosity);
-  const double pr = gas_cp(tr, eos) * tr.viscosity / tr.conductivity;
-  return granular::gunn_heat_transfer_coefficient(
-      f.alpha_g, f.alpha[l], tr.conductivity, mat[l].diameter, re, pr);
+  return granular::gunn_heat_transfer_coefficient_of_pr13(
+      f.alpha_g, f.alpha[l], tr.conductivity, mat[l].diameter, re, pr13);
+}
+KOKKOS_INLINE_FUNCTION double gas_bin_heat_coefficient(
+    const FrozenState& f, const BinMaterial* mat, const IdealGas& eos,
+    const GasTransport& tr, int l) {
+  return gas_bin_heat_coefficient(f, mat, tr, gas_prandtl_cbrt(tr, eos), l);
 }
 
 // ------------------------------------------------------------- S_qD parts --
@@ -218,7 +258,8 @@ KOKKOS_INLINE_FUNCTION double gas_bin_heat_coefficient(
 // update of 4.41 (minus the change of granular kinetic energy). K from the
 // frozen state f; the scheme per sw.drag_scheme. Returns the change of the
 // gas total energy.
-KOKKOS_INLINE_FUNCTION double drag_update(MixtureCell& c, const FrozenState& f,
+template <int NB>
+KOKKOS_INLINE_FUNCTION double drag_update(MixtureCellOf<NB>& c, const FrozenStateOf<NB>& f,
                                           const BinMaterial* mat,
                                           const GasTransport& tr,
                                           const SourceSwitches& sw,
@@ -227,7 +268,7 @@ KOKKOS_INLINE_FUNCTION double drag_update(MixtureCell& c, const FrozenState& f,
   const bool bins_in = sw.bin_drag;
   if (!gas_in && !bins_in) return 0.0;
   const int dim = f.dim;
-  constexpr int N = kMaxDragNodes;
+  constexpr int N = bin_capacity<NB> + 1;
   int bin_of[N];  // node -> bin index, -1 for the gas
   double m[N], p[N][3], p_old[N][3], w[N][N];
   int n = 0;
@@ -237,7 +278,7 @@ KOKKOS_INLINE_FUNCTION double drag_update(MixtureCell& c, const FrozenState& f,
     for (int k = 0; k < 3; ++k) p[n][k] = c.gas.momentum[k];
     ++n;
   }
-  for (int l = 0; l < f.nbins; ++l) {
+  for (int l = 0; l < f.count(); ++l) {
     if (!f.present[l]) continue;
     bin_of[n] = l;
     m[n] = c.bin[l].alpha_rho;
@@ -302,14 +343,15 @@ KOKKOS_INLINE_FUNCTION double drag_update(MixtureCell& c, const FrozenState& f,
 // gas temperature below every bin's when h xi_e dt >~ 1 with several bins.)
 // A bin with cv <= 0 is skipped, and so is the whole exchange if the gas
 // internal energy is not positive (no gas temperature).
-KOKKOS_INLINE_FUNCTION void heat_transfer_update(MixtureCell& c,
-                                                 const FrozenState& f,
+template <int NB>
+KOKKOS_INLINE_FUNCTION void heat_transfer_update(MixtureCellOf<NB>& c,
+                                                 const FrozenStateOf<NB>& f,
                                                  const BinMaterial* mat,
                                                  const IdealGas& eos,
                                                  const double* h, double dt) {
   if (!f.gas) return;
   const double C_g = c.gas.alpha_rho * gas_cv(eos);
-  for (int l = 0; l < f.nbins; ++l) {
+  for (int l = 0; l < f.count(); ++l) {
     if (!f.present[l] || !(mat[l].cv > 0.0) || !(h[l] > 0.0)) continue;
     const double E_g = gas_internal_energy(c.gas, f.dim);
     if (!(E_g > 0.0)) return;
@@ -324,22 +366,34 @@ KOKKOS_INLINE_FUNCTION void heat_transfer_update(MixtureCell& c,
 // S_qD^dt (4.29): drag (4.33-4.36), heat (4.37-4.38), energy (4.39-4.42).
 // All K and h are evaluated from the incoming state. (Gravity is in the
 // hyperbolic right-hand side: coupling/gravity_force.hpp.)
-KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCell& c,
+// pr13 = gas_prandtl_cbrt(tr, eos), which the caller may take once per run.
+template <int NB>
+KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCellOf<NB>& c,
+                                                const BinMaterial* mat,
+                                                const IdealGas& eos,
+                                                const GasTransport& tr,
+                                                const SourceSwitches& sw,
+                                                int dim, double dt,
+                                                double pr13) {
+  if (!(dt > 0.0)) return;
+  FrozenStateOf<NB> f;
+  freeze_state(c, mat, dim, f);
+  double h[bin_capacity<NB>];
+  const bool heat = sw.heat_transfer && f.gas;
+  for (int l = 0; l < f.count(); ++l)
+    h[l] = (heat && f.present[l]) ? gas_bin_heat_coefficient(f, mat, tr, pr13, l)
+                                  : 0.0;
+  drag_update(c, f, mat, tr, sw, dt);
+  if (heat) heat_transfer_update(c, f, mat, eos, h, dt);
+}
+template <int NB>
+KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCellOf<NB>& c,
                                                 const BinMaterial* mat,
                                                 const IdealGas& eos,
                                                 const GasTransport& tr,
                                                 const SourceSwitches& sw,
                                                 int dim, double dt) {
-  if (!(dt > 0.0)) return;
-  FrozenState f;
-  freeze_state(c, mat, dim, f);
-  double h[granular::kMaxBins];
-  const bool heat = sw.heat_transfer && f.gas;
-  for (int l = 0; l < f.nbins; ++l)
-    h[l] = (heat && f.present[l]) ? gas_bin_heat_coefficient(f, mat, eos, tr, l)
-                                  : 0.0;
-  drag_update(c, f, mat, tr, sw, dt);
-  if (heat) heat_transfer_update(c, f, mat, eos, h, dt);
+  integrate_drag_heat(c, mat, eos, tr, sw, dim, dt, gas_prandtl_cbrt(tr, eos));
 }
 
 // ----------------------------------------------------------- S_Theta parts --
@@ -351,8 +405,9 @@ KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCell& c,
 // energy is unchanged. No slip production is drawn from the gas (that energy
 // stays in the gas, which already holds the drag dissipation) and there is
 // nothing for viscous damping to act on.
-KOKKOS_INLINE_FUNCTION void zero_granular_temperature(MixtureCell& c) {
-  const int nb = clamp_nbins(c.nbins);
+template <int NB>
+KOKKOS_INLINE_FUNCTION void zero_granular_temperature(MixtureCellOf<NB>& c) {
+  const int nb = cell_bin_count(c);
   for (int l = 0; l < nb; ++l) {
     c.bin[l].internal += c.bin[l].pte;
     c.bin[l].pte = 0.0;
@@ -374,7 +429,8 @@ KOKKOS_INLINE_FUNCTION void zero_granular_temperature(MixtureCell& c) {
 // A negative PTE on entry (truncation error of the transport step) is
 // treated as Theta0 = 0 and the deficit is taken from the bin's internal
 // energy, so the total stays exact. Without gas only the collisional step acts.
-KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCell& c,
+template <int NB>
+KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
                                           const BinMaterial* mat,
                                           const IdealGas& eos,
                                           const GasTransport& tr,
@@ -386,13 +442,13 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCell& c,
     return;
   }
   if (!(dt > 0.0)) return;
-  FrozenState f;
+  FrozenStateOf<NB> f;
   freeze_state(c, mat, dim, f);
   const double dt_drag =
       (sw.drag && drag_dt_for_slip > 0.0) ? drag_dt_for_slip : 0.0;
-  constexpr int M = granular::kMaxBins;
+  constexpr int M = bin_capacity<NB>;
   double pte1[M], pte2[M], e_visc_sum = 0.0, e_slip_sum = 0.0;
-  for (int l = 0; l < f.nbins; ++l) {
+  for (int l = 0; l < f.count(); ++l) {
     if (!f.present[l]) continue;
     BinCell& b = c.bin[l];
     const double ar = b.alpha_rho;
@@ -434,7 +490,7 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCell& c,
     if (e_slip_sum > avail) scale = avail / e_slip_sum;
   }
   double dE_gas = 0.0;
-  for (int l = 0; l < f.nbins; ++l) {
+  for (int l = 0; l < f.count(); ++l) {
     if (!f.present[l]) continue;
     BinCell& b = c.bin[l];
     const double ar = b.alpha_rho;
@@ -461,16 +517,24 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCell& c,
 // (4.45); after transport S_qD comes first and S_Theta takes the relaxed slip
 // as it is. (Eq. 4.29 as printed, S_qD S_Theta S_qD S_Theta, is two Lie steps
 // and first order in the splitting.)
-KOKKOS_INLINE_FUNCTION void integrate_sources_half(MixtureCell& c, const BinMaterial* mat, const IdealGas& eos,
+// pr13 = gas_prandtl_cbrt(tr, eos).
+template <int NB>
+KOKKOS_INLINE_FUNCTION void integrate_sources_half(MixtureCellOf<NB>& c, const BinMaterial* mat, const IdealGas& eos,
                                                    const GasTransport& tr, const SourceSwitches& sw, int dim,
-                                                   double dt, bool before_transport) {
+                                                   double dt, bool before_transport, double pr13) {
   if (before_transport) {
     integrate_pte(c, mat, eos, tr, sw, dim, dt, dt);
-    integrate_drag_heat(c, mat, eos, tr, sw, dim, dt);
+    integrate_drag_heat(c, mat, eos, tr, sw, dim, dt, pr13);
   } else {
-    integrate_drag_heat(c, mat, eos, tr, sw, dim, dt);
+    integrate_drag_heat(c, mat, eos, tr, sw, dim, dt, pr13);
     integrate_pte(c, mat, eos, tr, sw, dim, dt, 0.0);
   }
+}
+template <int NB>
+KOKKOS_INLINE_FUNCTION void integrate_sources_half(MixtureCellOf<NB>& c, const BinMaterial* mat, const IdealGas& eos,
+                                                   const GasTransport& tr, const SourceSwitches& sw, int dim,
+                                                   double dt, bool before_transport) {
+  integrate_sources_half(c, mat, eos, tr, sw, dim, dt, before_transport, gas_prandtl_cbrt(tr, eos));
 }
 
 }  // namespace coupling

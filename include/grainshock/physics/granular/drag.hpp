@@ -56,20 +56,34 @@ KOKKOS_INLINE_FUNCTION double gidaspow_drag_coefficient(double re_eff) {
 // original model and is kept so.
 // alpha_g is floored only in the Ergun 1/alpha_g (valid states have
 // alpha_g >= 1 - alpha_max).
+// alpha_g^2.65 of the Wen-Yu branch (1 where Ergun applies). It depends on
+// the cell only, so a caller with several bins takes it once per cell and
+// passes it to the overload below.
+KOKKOS_INLINE_FUNCTION double gidaspow_voidage_factor(double alpha_g) {
+  return alpha_g >= kGidaspowAlphaSwitch ? pow(alpha_g, 2.65) : 1.0;
+}
+
 KOKKOS_INLINE_FUNCTION double gidaspow_exchange_coefficient(
-    double alpha_g, double alpha_m, double rho_g, double mu_g, double d,
-    double slip) {
+    double alpha_g, double voidage_factor, double alpha_m, double rho_g,
+    double mu_g, double d, double slip) {
   const double am = detail::nonneg(alpha_m);
   if (am == 0.0) return 0.0;
   const double v = detail::dabs(slip);
   if (alpha_g >= kGidaspowAlphaSwitch) {
     const double re_eff = alpha_g * particle_reynolds(rho_g, v, d, mu_g);
     return 0.75 * gidaspow_cd_times_re(re_eff) * mu_g * am /
-           (d * d * pow(alpha_g, 2.65));
+           (d * d * voidage_factor);
   }
   const double ag = detail::dmax(alpha_g, kAlphaGasFloor);
   const double as_tot = detail::nonneg(1.0 - alpha_g);
   return 150.0 * am * as_tot * mu_g / (ag * d * d) + 1.75 * rho_g * am * v / d;
+}
+
+KOKKOS_INLINE_FUNCTION double gidaspow_exchange_coefficient(
+    double alpha_g, double alpha_m, double rho_g, double mu_g, double d,
+    double slip) {
+  return gidaspow_exchange_coefficient(
+      alpha_g, gidaspow_voidage_factor(alpha_g), alpha_m, rho_g, mu_g, d, slip);
 }
 
 // Syamlal symmetric particle-particle exchange coefficient K_lm, eq. 5.3/5.4:

@@ -28,10 +28,13 @@ KOKKOS_INLINE_FUNCTION double yu_standish_X(double alpha_max_i, double r,
 }
 
 // Mixture packing limit alpha_max,mix = min_i alpha_i^T with
-//   alpha_i^T = a_i^max / (1 - sum_{j != i} (1 - a_i^max/p_ij) x_j / X_ij),
-// bins sorted coarsest -> finest, r_ij = d_fine/d_coarse, x_j = alpha_j/alpha_t.
-// - pairs with r >= 0.741 have p_ij = a_i^max, so their term is exactly zero:
-//   skipped (X_ij can be 0 at r = 1, which would give 0/0);
+//   alpha_i^T = a_i^max / (1 - sum_{j != i} c_ij x_j),
+//   c_ij = (1 - a_i^max/p_ij) / X_ij,
+// r_ij = d_fine/d_coarse of the pair, x_j = alpha_j/alpha_t. c_ij depends
+// on the bins' sizes and single-size limits only, so a run computes it once
+// (PackingTable) and a cell pays n^2 multiply-adds, with no sort by size.
+// - pairs with r >= 0.741 have p_ij = a_i^max, so their c_ij is exactly
+//   zero (X_ij can be 0 at r = 1, which would give 0/0), and so is c_ii;
 // - each term is >= 0 and below x_j, so alpha_i^T >= a_i^max and the sum < 1
 //   in exact arithmetic; it tends to 1 only for an absent bin i (x_i -> 0)
 //   beside much finer bins, where alpha_i^T -> +inf. A denominator <= 1e-12
@@ -40,55 +43,67 @@ KOKKOS_INLINE_FUNCTION double yu_standish_X(double alpha_max_i, double r,
 //   finest bin's sum is < 1 - a^max, so the min always has a candidate
 //   (fallback: min_i a_i^max; nbins = 0 returns 1);
 // - alpha_t = 0 gives x_j = 0, all sums 0, result min_i a_i^max.
-// Ties in d keep input order (stable insertion sort); they do not matter
-// because equal sizes are skipped pairs. Bins beyond kMaxBins are ignored
-// (no exceptions on device): decks must be refused before that.
+// Bins beyond CAP are ignored (no exceptions on device): decks must be
+// refused before that.
+template <int CAP = kMaxBins>
+struct PackingTable {
+  int n = 0;
+  double fallback = 1.0;  // min_i a_i^max
+  double alpha_max[CAP];
+  double coef[CAP][CAP];  // c_ij (only the first n rows and columns are set)
+};
+
+template <int CAP = kMaxBins>
+KOKKOS_INLINE_FUNCTION PackingTable<CAP> make_packing_table(
+    const double* d, const double* alpha_max_bin, int nbins) {
+  PackingTable<CAP> t;
+  t.n = nbins < CAP ? nbins : CAP;
+  for (int i = 0; i < t.n; ++i) {
+    const double ai = alpha_max_bin[i];
+    t.alpha_max[i] = ai;
+    t.fallback = detail::dmin(t.fallback, ai);
+    for (int j = 0; j < t.n; ++j) {
+      t.coef[i][j] = 0.0;
+      if (j == i) continue;
+      const bool j_coarser = d[j] > d[i];
+      const double r = j_coarser ? d[i] / d[j] : d[j] / d[i];
+      if (r >= kYuStandishRatioCut) continue;
+      const double pij = yu_standish_p(ai, r);
+      t.coef[i][j] = (1.0 - ai / pij) / yu_standish_X(ai, r, j_coarser);
+    }
+  }
+  return t;
+}
+
+template <int CAP>
 KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
-    const double* alpha, const double* d, const double* alpha_max_bin,
-    int nbins) {
-  double ds[kMaxBins], xs[kMaxBins], ams[kMaxBins];
-  const int n = nbins < kMaxBins ? nbins : kMaxBins;
+    const PackingTable<CAP>& t, const double* alpha) {
+  const int n = t.n < CAP ? t.n : CAP;  // tells the compiler x[] is in bounds
   const double at = total_solids_fraction(alpha, n);
-  for (int k = 0; k < n; ++k) {
-    // insertion sort, descending d (coarse first)
-    const double dk = d[k];
+  double x[CAP] = {};  // (zeroed: GCC cannot see that j < n <= CAP is set)
+  for (int j = 0; j < n; ++j)
     // A quotient, not a product with 1/at: at a denormal trace (2.7e-322 met
     // at the edge of lifted dust) 1/at overflows and 0 * inf gave NaN.
-    const double xk = at > 0.0 ? detail::nonneg(alpha[k]) / at : 0.0;
-    const double ak = alpha_max_bin[k];
-    int p = k;
-    while (p > 0 && ds[p - 1] < dk) {
-      ds[p] = ds[p - 1];
-      xs[p] = xs[p - 1];
-      ams[p] = ams[p - 1];
-      --p;
-    }
-    ds[p] = dk;
-    xs[p] = xk;
-    ams[p] = ak;
-  }
-
-  double fallback = 1.0;
-  for (int i = 0; i < n; ++i) fallback = detail::dmin(fallback, ams[i]);
-
+    x[j] = at > 0.0 ? detail::nonneg(alpha[j]) / at : 0.0;
   double result = 1.0;
   bool any = false;
   for (int i = 0; i < n; ++i) {
-    const double ai = ams[i];
     double sum = 0.0;
-    for (int j = 0; j < n; ++j) {
-      if (j == i || xs[j] <= 0.0) continue;
-      const double r = j < i ? ds[i] / ds[j] : ds[j] / ds[i];
-      if (r >= kYuStandishRatioCut) continue;
-      const double pij = yu_standish_p(ai, r);
-      sum += (1.0 - ai / pij) * xs[j] / yu_standish_X(ai, r, j < i);
-    }
+    for (int j = 0; j < n; ++j) sum += t.coef[i][j] * x[j];
     const double den = 1.0 - sum;
     if (den <= 1e-12) continue;  // round-off guard, see above
-    result = detail::dmin(result, ai / den);
+    result = detail::dmin(result, t.alpha_max[i] / den);
     any = true;
   }
-  return any ? result : fallback;
+  return any ? result : t.fallback;
+}
+
+// The same from the sizes, for one cell (the table built on the spot).
+KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
+    const double* alpha, const double* d, const double* alpha_max_bin,
+    int nbins) {
+  return yu_standish_max_packing(make_packing_table(d, alpha_max_bin, nbins),
+                                 alpha);
 }
 
 // Convenience form with one single-size limit for every bin (0.65 in the

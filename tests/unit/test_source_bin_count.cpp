@@ -1,0 +1,164 @@
+// The source kernel compiled for a fixed bin count (GranularSources<NB>,
+// what the solver launches for 1..4 bins: cell, frozen state and drag system
+// sized to NB) against the run-time count (NB = 0, arrays of kMaxBins), on
+// random polydisperse cells from absent bins to near packing, dilute
+// (Gidaspow's Wen-Yu branch) and dense (Ergun), in 1D-3D, both Strang
+// halves, and each option that changes the code path: pairwise drag, no
+// heat transfer, zero granular temperature, Carnahan-Starling g0. The two
+// do the same arithmetic in the same order, so they must agree to
+// rounding (1e-13 of each component; measured: bit for bit for 2-4 bins,
+// up to 6e-16 for one, where GCC contracts a*b+c differently).
+#include <gtest/gtest.h>
+
+#include <Kokkos_Core.hpp>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "grainshock/mesh/cell_policy.hpp"
+#include "grainshock/physics/coupling/source_kernel.hpp"
+#include "tests/support/kernel_comparison.hpp"
+
+namespace gs = grainshock;
+
+namespace {
+
+using gs::testing::field;
+using gs::testing::small_grid;
+
+gs::SourceModel source_model_of(int n) {
+  gs::SourceModel model;
+  model.bins.n = n;
+  const double diameters[4] = {5e-6, 40e-6, 120e-6, 400e-6};
+  for (int l = 0; l < n; ++l) model.bins.mat[l] = {diameters[l], 1500.0 + 400.0 * l, 0.9 - 0.05 * l, 800.0 + 50 * l};
+  return model;
+}
+
+// Conserved mixture states: one bin in five absent, solids totals up to
+// 0.62 (both drag branches), slips of up to 200 m/s, Theta from 0 to 50
+// m^2/s^2 and a negative PTE in some cells (the transport step's error the
+// integrator repairs), gas and bins at different temperatures.
+void fill_random_cells(const gs::FieldView& U, const gs::VariableLayout& vars, const gs::SourceModel& model,
+                       unsigned seed) {
+  auto u = Kokkos::create_mirror_view(U);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const gs::gas::IdealGas eos;
+  const gs::gas::SpeciesSet species = gs::gas::single_gas(eos);
+  gs::testing::for_each_stored_cell(u, [&](size_t b, size_t k, size_t j, size_t i) {
+    gs::MixturePrimitive w;
+    w.gas.rho = 0.5 + 10 * unit(rng);
+    w.gas.p = 1e5 * (0.5 + 50 * unit(rng));
+    const double total = 0.62 * unit(rng);
+    for (int d = 0; d < vars.dim; ++d) w.gas.u[d] = 400 * (unit(rng) - 0.5);
+    for (int l = 0; l < vars.nbins; ++l) {
+      const bool absent = unit(rng) < 0.2;
+      w.bin[l].alpha = absent ? 0.0 : total / vars.nbins * (0.5 + unit(rng));
+      for (int d = 0; d < vars.dim; ++d) w.bin[l].u[d] = w.gas.u[d] + 200 * (unit(rng) - 0.5);
+      w.bin[l].theta = unit(rng) < 0.1 ? 0.0 : 50 * unit(rng);
+      w.bin[l].T = 300 + 600 * unit(rng);
+    }
+    double out[gs::kMaxConserved];
+    gs::mixture_to_conserved(w, vars, model.bins, species, out);
+    for (int c = 0; c < vars.num_conserved(); ++c) u(b, c, k, j, i) = out[c];
+    for (int l = 0; l < vars.nbins; ++l)
+      if (unit(rng) < 0.05) u(b, vars.bin_pte(l), k, j, i) = -1e-3 * u(b, vars.bin_density(l), k, j, i);
+  });
+  Kokkos::deep_copy(U, u);
+}
+
+template <int NB>
+void run_sources(const gs::FieldView& U, const gs::BlockGrid& g, const gs::VariableLayout& vars,
+                 const gs::SourceModel& model, double dt, bool pte_first) {
+  const gs::gas::IdealGas eos;
+  Kokkos::parallel_for("test::sources", gs::interior_cells(g),
+                       gs::GranularSources<NB>{U, vars, eos, gs::gas::single_gas(eos), model, dt, pte_first});
+  Kokkos::fence();
+}
+
+// Largest |fixed - general| over the interior cells and components, each
+// relative to its component's value (with a floor of 1e-300).
+double worst_component_difference(const gs::FieldView& a, const gs::FieldView& b, int ncomp,
+                                  const gs::CellRange& r, std::string& where) {
+  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+  double worst = 0;
+  for (int blk = r.lo[0]; blk < r.hi[0]; ++blk)
+    for (int k = r.lo[1]; k < r.hi[1]; ++k)
+      for (int j = r.lo[2]; j < r.hi[2]; ++j)
+        for (int i = r.lo[3]; i < r.hi[3]; ++i)
+          for (int c = 0; c < ncomp; ++c) {
+            const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
+            const double rel = std::isfinite(x) && std::isfinite(y)
+                                   ? std::fabs(x - y) / std::fmax(std::fabs(y), 1e-300)
+                                   : INFINITY;
+            if (rel > worst) {
+              worst = rel;
+              where = "component " + std::to_string(c) + " cell (" + std::to_string(blk) + "," +
+                      std::to_string(k) + "," + std::to_string(j) + "," + std::to_string(i) + ")";
+            }
+          }
+  return worst;
+}
+
+struct Options {
+  const char* name;
+  void (*apply)(gs::SourceModel&);
+};
+
+const Options kOptions[] = {
+    {"default", [](gs::SourceModel&) {}},
+    {"pairwise drag", [](gs::SourceModel& m) { m.switches.drag_scheme = gs::coupling::DragScheme::PairwiseSequential; }},
+    {"no heat transfer", [](gs::SourceModel& m) { m.switches.heat_transfer = false; }},
+    {"zero granular temperature", [](gs::SourceModel& m) { m.switches.pte = false; }},
+    {"Carnahan-Starling", [](gs::SourceModel& m) { m.switches.rdf = gs::granular::RdfModel::CarnahanStarling; }},
+};
+
+template <int NB>
+void compare_bin_count() {
+  for (int dim = 1; dim <= 3; ++dim)
+    for (const Options& opt : kOptions)
+      for (const bool pte_first : {true, false}) {
+        const gs::BlockGrid g = small_grid(dim);
+        gs::VariableLayout vars;
+        vars.dim = dim;
+        vars.nbins = NB;
+        gs::SourceModel model = source_model_of(NB);
+        opt.apply(model);
+        const int ncomp = vars.num_conserved();
+        gs::FieldView fixed = field("U_fixed", g, ncomp), general = field("U_general", g, ncomp);
+        fill_random_cells(general, vars, model, 17u * NB + dim);
+        Kokkos::deep_copy(fixed, general);
+        const double dt = 2e-7;  // K dt / m from ~1e-3 (400 um, dilute) to ~1e2 (5 um, dense)
+        run_sources<NB>(fixed, g, vars, model, dt, pte_first);
+        run_sources<0>(general, g, vars, model, dt, pte_first);
+        std::string where;
+        const double worst = worst_component_difference(fixed, general, ncomp, gs::interior_range(g), where);
+        EXPECT_LE(worst, 1e-13) << NB << " bins, " << dim << "D, " << opt.name
+                                << (pte_first ? ", before transport" : ", after transport") << ": " << where;
+      }
+}
+
+TEST(SourceBinCount, OneBinMatchesRunTimeCount) { compare_bin_count<1>(); }
+TEST(SourceBinCount, TwoBinsMatchRunTimeCount) { compare_bin_count<2>(); }
+TEST(SourceBinCount, ThreeBinsMatchRunTimeCount) { compare_bin_count<3>(); }
+TEST(SourceBinCount, FourBinsMatchRunTimeCount) { compare_bin_count<4>(); }
+
+// The sources change the state: a comparison of two kernels that did
+// nothing would pass too.
+TEST(SourceBinCount, SourcesChangeTheRandomCells) {
+  const gs::BlockGrid g = small_grid(2);
+  gs::VariableLayout vars;
+  vars.dim = 2;
+  vars.nbins = 3;
+  const gs::SourceModel model = source_model_of(3);
+  const int ncomp = vars.num_conserved();
+  gs::FieldView before = field("U_before", g, ncomp), after = field("U_after", g, ncomp);
+  fill_random_cells(before, vars, model, 5u);
+  Kokkos::deep_copy(after, before);
+  run_sources<3>(after, g, vars, model, 2e-7, true);
+  std::string where;
+  EXPECT_GT(worst_component_difference(after, before, ncomp, gs::interior_range(g), where), 1e-3);
+}
+
+}  // namespace
