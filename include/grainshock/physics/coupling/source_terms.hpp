@@ -447,7 +447,7 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
   const double dt_drag =
       (sw.drag && drag_dt_for_slip > 0.0) ? drag_dt_for_slip : 0.0;
   constexpr int M = bin_capacity<NB>;
-  double pte1[M], pte2[M], e_visc_sum = 0.0, e_slip_sum = 0.0;
+  double pte1[M], pte2[M], g0_own[M], e_visc_sum = 0.0, e_slip_sum = 0.0;
   for (int l = 0; l < f.count(); ++l) {
     if (!f.present[l]) continue;
     BinCell& b = c.bin[l];
@@ -457,11 +457,12 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
       b.pte = 0.0;
     }
     const double pte0 = b.pte;
+    g0_own[l] = granular::radial_distribution(sw.rdf, f.alpha_g, f.sum_a_over_d, mat[l].diameter,
+                                              mat[l].diameter);
     double K = 0.0, xi = 0.0;
     if (f.gas) {
       K = gas_bin_drag_coefficient(f, mat, tr, l);
-      const double g0 = granular::radial_distribution(
-          sw.rdf, f.alpha_g, f.sum_a_over_d, mat[l].diameter, mat[l].diameter);
+      const double g0 = g0_own[l];
       const double slip = slip_speed(f.v_g, f.v[l], f.dim);
       xi = granular::pte_slip_coefficient(f.alpha[l], tr.viscosity, slip, g0,
                                           mat[l].diameter, mat[l].density) *
@@ -497,8 +498,7 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
     const double pte0 = b.pte;
     if (scale < 1.0) pte2[l] = pte1[l] + scale * (pte2[l] - pte1[l]);
     // Collisional dissipation.
-    const double g0 = granular::radial_distribution(
-        sw.rdf, f.alpha_g, f.sum_a_over_d, mat[l].diameter, mat[l].diameter);
+    const double g0 = g0_own[l];
     const double cg = granular::pte_collisional_dissipation_coefficient(
         f.alpha[l], mat[l].density, mat[l].diameter, g0, mat[l].restitution);
     const double th3 = pte_collision_update(pte2[l] / (1.5 * ar), cg, ar, dt);

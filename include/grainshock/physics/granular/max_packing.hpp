@@ -75,10 +75,12 @@ KOKKOS_INLINE_FUNCTION PackingTable<CAP> make_packing_table(
   return t;
 }
 
+// nbins: the table's count, passed by a kernel that knows it at compile
+// time so that the loops unroll.
 template <int CAP>
 KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
-    const PackingTable<CAP>& t, const double* alpha) {
-  const int n = t.n < CAP ? t.n : CAP;  // tells the compiler x[] is in bounds
+    const PackingTable<CAP>& t, const double* alpha, int nbins) {
+  const int n = nbins < CAP ? nbins : CAP;  // tells the compiler x[] is in bounds
   const double at = total_solids_fraction(alpha, n);
   double x[CAP] = {};  // (zeroed: GCC cannot see that j < n <= CAP is set)
   for (int j = 0; j < n; ++j)
@@ -96,6 +98,12 @@ KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
     any = true;
   }
   return any ? result : t.fallback;
+}
+
+template <int CAP>
+KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
+    const PackingTable<CAP>& t, const double* alpha) {
+  return yu_standish_max_packing(t, alpha, t.n);
 }
 
 // The same from the sizes, for one cell (the table built on the spot).
