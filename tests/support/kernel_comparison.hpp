@@ -40,6 +40,15 @@ void for_each_stored_cell(const Mirror& h, F&& f) {
         for (size_t i = 0; i < h.extent(4); ++i) f(b, k, j, i);
 }
 
+// f(blk, k, j, i) for every cell of r.
+template <class F>
+void for_each_cell_in(const CellRange& r, F&& f) {
+  for (int blk = r.lo[0]; blk < r.hi[0]; ++blk)
+    for (int k = r.lo[1]; k < r.hi[1]; ++k)
+      for (int j = r.lo[2]; j < r.hi[2]; ++j)
+        for (int i = r.lo[3]; i < r.hi[3]; ++i) f(blk, k, j, i);
+}
+
 // Largest |a - b| over the faces of r, each face's difference relative to
 // the largest of its components in b (where HLLC cancels large terms, a
 // small component carries the rounding of the large ones).
@@ -47,19 +56,38 @@ inline double worst_relative_difference(const FieldView& a, const FieldView& b, 
   auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
   auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
   double worst = 0;
-  for (int blk = r.lo[0]; blk < r.hi[0]; ++blk)
-    for (int k = r.lo[1]; k < r.hi[1]; ++k)
-      for (int j = r.lo[2]; j < r.hi[2]; ++j)
-        for (int i = r.lo[3]; i < r.hi[3]; ++i) {
-          double scale = 1e-300, diff = 0;
-          for (int c = 0; c < ncomp; ++c) {
-            const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
-            if (!std::isfinite(x) || !std::isfinite(y)) return INFINITY;
-            scale = std::fmax(scale, std::fabs(y));
-            diff = std::fmax(diff, std::fabs(x - y));
-          }
-          worst = std::fmax(worst, diff / scale);
-        }
+  for_each_cell_in(r, [&](int blk, int k, int j, int i) {
+    double scale = 1e-300, diff = 0;
+    for (int c = 0; c < ncomp; ++c) {
+      const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
+      if (!std::isfinite(x) || !std::isfinite(y)) diff = INFINITY;
+      scale = std::fmax(scale, std::fabs(y));
+      diff = std::fmax(diff, std::fabs(x - y));
+    }
+    worst = std::fmax(worst, diff / scale);
+  });
+  return worst;
+}
+
+// Largest |a - b| over the cells of r and the components, each relative to
+// its own value in b (with a floor of 1e-300); `where` names the worst.
+inline double worst_component_difference(const FieldView& a, const FieldView& b, int ncomp, const CellRange& r,
+                                         std::string& where) {
+  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+  double worst = 0;
+  for_each_cell_in(r, [&](int blk, int k, int j, int i) {
+    for (int c = 0; c < ncomp; ++c) {
+      const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
+      const double rel =
+          std::isfinite(x) && std::isfinite(y) ? std::fabs(x - y) / std::fmax(std::fabs(y), 1e-300) : INFINITY;
+      if (rel > worst) {
+        worst = rel;
+        where = "component " + std::to_string(c) + " cell (" + std::to_string(blk) + "," + std::to_string(k) +
+                "," + std::to_string(j) + "," + std::to_string(i) + ")";
+      }
+    }
+  });
   return worst;
 }
 

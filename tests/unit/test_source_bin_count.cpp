@@ -25,6 +25,7 @@ namespace {
 
 using gs::testing::field;
 using gs::testing::small_grid;
+using gs::testing::worst_component_difference;
 
 gs::SourceModel source_model_of(int n) {
   gs::SourceModel model;
@@ -74,31 +75,6 @@ void run_sources(const gs::FieldView& U, const gs::BlockGrid& g, const gs::Varia
   Kokkos::parallel_for("test::sources", gs::interior_cells(g),
                        gs::GranularSources<NB>{U, vars, eos, gs::gas::single_gas(eos), model, dt, pte_first});
   Kokkos::fence();
-}
-
-// Largest |fixed - general| over the interior cells and components, each
-// relative to its component's value (with a floor of 1e-300).
-double worst_component_difference(const gs::FieldView& a, const gs::FieldView& b, int ncomp,
-                                  const gs::CellRange& r, std::string& where) {
-  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
-  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
-  double worst = 0;
-  for (int blk = r.lo[0]; blk < r.hi[0]; ++blk)
-    for (int k = r.lo[1]; k < r.hi[1]; ++k)
-      for (int j = r.lo[2]; j < r.hi[2]; ++j)
-        for (int i = r.lo[3]; i < r.hi[3]; ++i)
-          for (int c = 0; c < ncomp; ++c) {
-            const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
-            const double rel = std::isfinite(x) && std::isfinite(y)
-                                   ? std::fabs(x - y) / std::fmax(std::fabs(y), 1e-300)
-                                   : INFINITY;
-            if (rel > worst) {
-              worst = rel;
-              where = "component " + std::to_string(c) + " cell (" + std::to_string(blk) + "," +
-                      std::to_string(k) + "," + std::to_string(j) + "," + std::to_string(i) + ")";
-            }
-          }
-  return worst;
 }
 
 struct Options {
