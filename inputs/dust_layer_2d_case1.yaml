@@ -7,20 +7,27 @@
 # distance behind the shock, is in NAME.lifting.NNNNN.csv; plot it with
 #   tools/gs_python tools/plot_lifting.py OUT/*.lifting.00008.csv --out lift.png
 #
-# Mesh: 240 x 16 root cells (1.25 cm) and 2 levels (finest 3.1 mm, 4 cells
-# across the layer); the layer and 3 mm above it stay on the finest level,
-# the shock and the lifted dust refine as they go. Blocks are 16 x 4 cells:
-# refining a block refines its whole height, so flat blocks keep the finest
-# level near the floor (16 x 16 blocks kept the lower half of the channel
-# there: 0.66 of the uniform run's cell updates to 1.5 ms, against 0.29
-# now, with the same result within 1e-4; perf/run_amr.sh). About 3 minutes on 2
-# cores. mesh.max_level=3 mesh.refine[0].level=3 (1.56 mm) took 24 minutes
-# with 16 x 16 blocks (4751 steps, 108 288 cells at the end, 3.3e5 cell
-# updates/s). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
-#   "mesh.cells=[600, 40]" mesh.block_cells=[20,20] mesh.max_level=5 mesh.refine[0].level=5
-# --check: 2.8 million cells at the start, about 4.7 GB; some 4e4 steps of
-# ~3e6 cells, ~1e11 cell updates: about 100 hours on 2 cores at 3.3e5 cell
-# updates/s, i.e. a cluster run (mpirun -np N; the deck does not change).
+# Mesh: 180 x 12 root cells (1.67 cm) and 3 levels (finest 2.08 mm, six
+# cells across the layer); the layer stays on the finest level, the shock
+# and the lifted dust refine as they go. Blocks are 20 x 4 cells, flat on
+# purpose: refining a block refines its whole height, so the finest level
+# covers at least its parent block's height (8 finest cells, here 1.67 cm
+# for the 1.27 cm layer); buffer 1, since a buffer of 2 or more cells of a
+# 4-cell-tall block would refine the row above the layer too; the solids
+# criterion at 1e-3, since at 2e-4 the layer's top creeping up ahead of the
+# shock (one cell gains alpha 1e-3 by 3 ms, see the dust-layer issue)
+# refined the whole row above it after 2 ms. To 1.5 ms: 0.19 of the cell
+# updates of the same run on a uniform 2.08 mm mesh, with the final density
+# within 2.6e-4 and the solids fraction within 1.2e-4 (relative L1;
+# perf/run_amr.sh); over the whole run, 0.21 (3072 steps). The earlier
+# 240 x 16 root cells with 2 levels (3.1 mm) could not go below 0.29: their
+# finest band was 2.5 cm. 3-6 minutes on 2 cores (this VM's speed varies by
+# 2x). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
+#   "mesh.cells=[600, 40]" mesh.max_level=5 mesh.refine[0].level=5
+# --check: 1.8 million cells at the start (4.3 million with ghosts, about
+# 4.6 GB) against 24.6 million uniform; some 4e4 steps of 2-3e6 cells,
+# ~1e11 cell updates: 50-100 hours on 2 cores at 3-6e5 cell updates/s,
+# i.e. a cluster run (mpirun -np N; the deck does not change).
 #
 # Known gap (see the closing note of the dust-layer issue): at 1.56 mm the
 # layer edge behind the shock rises by one cell only, where the thesis
@@ -47,19 +54,19 @@ problem:
   t_end: 4.4e-3
 mesh:
   dim: 2
-  cells: [240, 16]
-  block_cells: [16, 4]
+  cells: [180, 12]
+  block_cells: [20, 4]
   lower: [0.0, 0.0]
   upper: [3.0, 0.2]
-  max_level: 2
+  max_level: 3
   refine:
-    - {shape: box, lower: [0.0, 0.0], upper: [3.0, 0.016], level: 2}
+    - {shape: box, lower: [0.0, 0.0], upper: [3.0, 0.0127], level: 3}
   adapt:
     every: 4
-    buffer: 3
+    buffer: 1
     criteria:
       - {field: gas.p, method: loehner, refine: 0.3, derefine: 0.1}
-      - {field: solid.alpha_total, method: gradient, refine: 2.0e-4, derefine: 5.0e-5}
+      - {field: solid.alpha_total, method: gradient, refine: 1.0e-3, derefine: 2.5e-4}
 boundary:
   x_lower: inflow
   x_lower_inflow: {post_shock: true}

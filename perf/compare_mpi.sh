@@ -32,7 +32,7 @@ for r in $(seq "$runs"); do
   for which in baseline this; do
     bin=$old
     [ "$which" = this ] && bin=$new
-    one "$which,dust_amr" "$bin" "$here/inputs/dust_layer_2d_case1.yaml" "mesh.block_cells=[16, 16]" mesh.max_level=1 \
+    one "$which,dust_amr" "$bin" "$here/inputs/dust_layer_2d_case1.yaml" "mesh.cells=[240, 16]" "mesh.block_cells=[16, 16]" mesh.adapt.buffer=3 mesh.max_level=1 \
       "mesh.refine[0].level=1" problem.t_end=2.0e-4 output.dt=1
     one "$which,gas_uniform" "$bin" "$here/inputs/shock_cylinder_2d.yaml" "mesh.cells=[384, 128]" "mesh.block_cells=[32, 32]" \
       problem.t_end=2.0e-4 output.dt=1

@@ -5,7 +5,9 @@
 # relative L1 difference of the final gas density (and, with bins, of the
 # total solids fraction) between the two (perf/amr_compare.py). The two
 # granular scenes take ~5 minutes per uniform run: SLOW_RUNS (default 1)
-# sets their repeats. Writes perf/results/amr.csv.
+# sets their repeats; SCENES (default all: sod shock_cylinder_2d
+# dust_layer_2d_case1 subsurface_explosion_2d) picks some. Writes
+# perf/results/amr.csv.
 # Build first: scripts/build.sh openmp
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -53,8 +55,10 @@ run() {
   printf '%s\n' "${rows[@]}" | sort -t, -k3 -g | sed -n "$(( (runs + 1) / 2 ))p"
 }
 last_h5() { ls "$work/$1"/*.h5 | sort | tail -n1; }
+want() { [ -z "${SCENES:-}" ] || [[ " $SCENES " == *" $1 "* ]]; }
 scene() {  # scene NAME UNIFORM_DECK UNIFORM_OVERRIDES ADAPTIVE_DECK ADAPTIVE_OVERRIDES (space-separated, no spaces inside one)
   local name=$1
+  want "$name" || return 0
   # shellcheck disable=SC2086
   local u a
   u=$(run "${name}_uniform" "$2" $3)
@@ -74,12 +78,12 @@ scene sod "$here/inputs/sod.yaml" "mesh.cells=[400] mesh.block_cells=[50]" "$her
 scene shock_cylinder_2d "$here/inputs/shock_cylinder_2d.yaml" "" "$here/inputs/shock_cylinder_2d_amr.yaml" ""
 # The granular decks against themselves with every block at the finest level
 # (a zone over the whole domain, a criterion that never fires; the layer's
-# uniform mesh in 16 x 16 blocks, which run faster than its flat 16 x 4).
+# uniform mesh in 20 x 12 blocks, which run faster than its flat 20 x 4).
 runs=$slow_runs
 never='"refine":1.0e30,"derefine":-1.0}]'
 layer="$here/inputs/dust_layer_2d_case1.yaml"
 scene dust_layer_2d_case1 "$layer" \
-  "problem.t_end=1.5e-3 mesh.block_cells=[16,16] mesh.refine=[{\"shape\":\"box\",\"lower\":[0.0,0.0],\"upper\":[3.0,0.2],\"level\":2}] mesh.adapt.criteria=[{\"field\":\"gas.p\",\"method\":\"value\",$never" \
+  "problem.t_end=1.5e-3 mesh.block_cells=[20,12] mesh.refine=[{\"shape\":\"box\",\"lower\":[0.0,0.0],\"upper\":[3.0,0.2],\"level\":3}] mesh.adapt.criteria=[{\"field\":\"gas.p\",\"method\":\"value\",$never" \
   "$layer" "problem.t_end=1.5e-3" bins
 # The subsurface charge at 3 levels (62.5 mm, the deck's default is 4) to 20 ms.
 blast="$here/inputs/subsurface_explosion_2d.yaml"

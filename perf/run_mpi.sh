@@ -69,7 +69,7 @@ done
 cells_label="96x32+2lev"
 for rt in "1 1" "2 1" "1 2"; do run gas_amr strong $rt "$amr" problem.t_end=6.0e-4 output.dt=1; done
 cells_label="240x16+1lev"
-for rt in "1 1" "2 1" "1 2"; do run dust_amr strong $rt "$dust" "mesh.block_cells=[16, 16]" mesh.max_level=1 "mesh.refine[0].level=1" problem.t_end=2.0e-4 output.dt=1; done
+for rt in "1 1" "2 1" "1 2"; do run dust_amr strong $rt "$dust" "mesh.cells=[240, 16]" "mesh.block_cells=[16, 16]" mesh.adapt.buffer=3 mesh.max_level=1 "mesh.refine[0].level=1" problem.t_end=2.0e-4 output.dt=1; done
 # Weak scaling: twice the cells (along x) on twice the ranks.
 cells_label="192x128"
 run gas_uniform weak 1 1 "$gas" "mesh.cells=[192, 128]" "mesh.upper=[0.3, 0.2]" "mesh.block_cells=[32, 32]" \

@@ -136,6 +136,7 @@ std::vector<int> Simulation::adaptation_flags() {
     k.grid = mesh_.grid();
     k.method = c.method;
     k.buffer = r.buffer;
+    k.neighbor_kind = mesh_.neighbors().kind;
     k.out = out;
     k.ncomps = 0;
     if (c.field == "gas.rho") k.comps[k.ncomps++] = layout_.prim_density();

@@ -1,6 +1,6 @@
 // Regression test of the 2D shock-over-dust-layer scene (thesis Sec. 5.3,
-// inputs/dust_layer_2d_case1.yaml at its default mesh: 2 adaptive levels,
-// finest 3.1 mm) run in-process to 2.4 ms (the shock near x = 1.25 m).
+// inputs/dust_layer_2d_case1.yaml at its default mesh: 3 adaptive levels,
+// finest 2.1 mm) run in-process to 2.4 ms (the shock near x = 1.25 m).
 // Asserted, as what must hold on any grid: the gas shock runs at about
 // the Mach 1.4 speed of clean air, a little slower; ahead of it the layer is undisturbed; the run needs no
 // step retry and clips a negligible mass. Printed, not asserted: the edge
@@ -73,7 +73,7 @@ TEST(DustLayerScenes, CaseOneShockRunsAtMachSpeedOverAnUndisturbedLayer) {
   EXPECT_NEAR(p.shock_x, expected_shock, 0.05);
   EXPECT_LT(p.shock_x, expected_shock);
   // Ahead of the shock the edge is the initial top (its cell centre within one fine cell).
-  const double cell = 0.2 / 16 / 4;
+  const double cell = 0.2 / 12 / 8;
   EXPECT_LT(std::fabs(ahead_80), cell);
   EXPECT_LT(std::fabs(ahead_10), cell);
   EXPECT_EQ(sim.retried_steps(), 0);

@@ -306,6 +306,32 @@ TEST(AmrAdaptive, SodFollowsTheWavesForFewerCellUpdates) {
   EXPECT_EQ(level_at(amr, 0.25), 0);
 }
 
+// The indicators read the solution, not what a boundary condition put in
+// the ghosts: a fixed inflow state of twice the gas pressure next to a gas
+// at rest is a jump to Loehner's estimator only through the ghost, so the
+// block at that face stays on the root level, while the same jump inside
+// the domain refines its block. Before the edge cells left the direction
+// across the domain's edge out, the inflow block refined too (and in the
+// shocked layer's channel, its inflow column stayed on the finest level).
+TEST(AmrAdaptive, BoundaryGhostsRefineNothingWhileTheSameJumpInsideDoes) {
+  auto deck = [](const std::string& regions) {
+    return "problem: {t_end: 1.0}\n"
+           "mesh: {dim: 1, cells: [40], block_cells: [10], lower: [0.0], upper: [1.0], max_level: 1,\n"
+           "       adapt: {every: 2, buffer: 1, criteria: [{field: gas.p, method: loehner, refine: 0.3, "
+           "derefine: 0.1}]}}\n"
+           "boundary: {x_lower: inflow, x_lower_inflow: {rho: 1.0, p: 2.0e5}, x_upper: reflecting}\n"
+           "gas: {gamma: 1.4}\n"
+           "initial:\n"
+           "  state: {rho: 1.0, p: 1.0e5}\n" + regions;
+  };
+  auto at_rest = gs::testing::make_simulation(deck(""));
+  EXPECT_EQ(level_at(at_rest, 0.01), 0);
+  EXPECT_EQ(at_rest.mesh().num_global_blocks(), 4);
+  auto inner_jump = gs::testing::make_simulation(
+      deck("  regions: [{shape: halfspace, axis: x, side: below, position: 0.6, state: {rho: 1.0, p: 2.0e5}}]\n"));
+  EXPECT_EQ(level_at(inner_jump, 0.6), 1);
+}
+
 // A dense disc carrying particles across a periodic box at (2, 1) m/s, the
 // levels following its edge (the density's Loehner indicator and the bins'
 // alpha gradient): blocks refine ahead of the disc and coarsen behind it.

@@ -12,6 +12,14 @@
 //   value     q itself.
 // Reads the cell and its face neighbours (ghosts filled). Knows nothing of
 // what the components hold.
+// What a boundary condition puts in the ghosts is not the solution: a
+// wall's mirror makes any gradient normal to it a kink to Loehner's
+// estimator, and a fixed inflow state differs from the cells next to it by
+// whatever the flow has done there since (a shocked layer's channel kept
+// its inflow column on the finest level for that alone). In a cell next to
+// the domain's edge (no neighbour block across, i.e. not periodic) the
+// direction across that edge is left out; the next cell inward still sees
+// the edge cell.
 #include <Kokkos_Core.hpp>
 #include <cmath>
 
@@ -33,6 +41,7 @@ struct BlockIndicator {
   int comps[kMaxIndicatorComponents] = {0};
   int ncomps = 1;
   int buffer = 1;
+  Kokkos::View<const int* [27]> neighbor_kind;  // Mesh::neighbors().kind
   Kokkos::View<double* [27]> out;  // (block, offset_index); 13: the whole interior
 
   KOKKOS_INLINE_FUNCTION double q(int b, int k, int j, int i) const {
@@ -41,11 +50,13 @@ struct BlockIndicator {
     return s;
   }
 
-  KOKKOS_INLINE_FUNCTION double cell_indicator(int b, int k, int j, int i) const {
+  // at_edge[d]: the cell touches the domain's edge across direction d.
+  KOKKOS_INLINE_FUNCTION double cell_indicator(int b, int k, int j, int i, const bool at_edge[3]) const {
     const double q0 = q(b, k, j, i);
     if (method == IndicatorMethod::Value) return q0;
     double e = 0;
     for (int d = 0; d < grid.dim; ++d) {
+      if (at_edge[d]) continue;
       const int di = d == 0, dj = d == 1, dk = d == 2;
       const double qm = q(b, k - dk, j - dj, i - di), qp = q(b, k + dk, j + dj, i + di);
       double v;
@@ -65,11 +76,20 @@ struct BlockIndicator {
     for (int o = 0; o < 27; ++o) out(b, o) = -1e300;
     const int n[3] = {grid.cells[0], grid.cells[1], grid.cells[2]};
     const int g[3] = {grid.ghosts(0), grid.ghosts(1), grid.ghosts(2)};
+    bool edge_low[3], edge_high[3];
+    for (int d = 0; d < 3; ++d) {
+      const int lo[3] = {-(d == 0), -(d == 1), -(d == 2)};
+      edge_low[d] = d < grid.dim && neighbor_kind(b, offset_index(lo[0], lo[1], lo[2])) == kNoNeighbor;
+      edge_high[d] = d < grid.dim && neighbor_kind(b, offset_index(-lo[0], -lo[1], -lo[2])) == kNoNeighbor;
+    }
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
-          const double e = cell_indicator(b, k + g[2], j + g[1], i + g[0]);
           const int idx[3] = {i, j, k};
+          bool at_edge[3];
+          for (int d = 0; d < 3; ++d)
+            at_edge[d] = (edge_low[d] && idx[d] == 0) || (edge_high[d] && idx[d] == n[d] - 1);
+          const double e = cell_indicator(b, k + g[2], j + g[1], i + g[0], at_edge);
           bool low[3], high[3];
           for (int d = 0; d < 3; ++d) {
             low[d] = d < grid.dim && idx[d] < buffer;
