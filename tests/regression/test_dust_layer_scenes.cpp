@@ -69,7 +69,7 @@ TEST(DustLayerScenes, CaseOneShockRunsAtMachSpeedOverAnUndisturbedLayer) {
               t_end * 1e3, sim.grid().num_blocks(), p.shock_x, expected_shock, 1e3 * near_80, 1e3 * far_80,
               1e3 * ahead_80, 1e3 * near_10, 1e3 * far_10, 1e3 * ahead_10, sim.retried_steps(), clipped);
   // The layer takes momentum and energy out of the shocked gas, so the shock
-  // runs a little slower than in clean air (measured: 1.233 m against 1.257).
+  // runs a little slower than in clean air (measured: 1.236 m against 1.257).
   EXPECT_NEAR(p.shock_x, expected_shock, 0.05);
   EXPECT_LT(p.shock_x, expected_shock);
   // Ahead of the shock the edge is the initial top (its cell centre within one fine cell).
