@@ -22,7 +22,12 @@
 # perf/run_amr.sh); over the whole run, 0.21 (3072 steps). The earlier
 # 240 x 16 root cells with 2 levels (3.1 mm) could not go below 0.29: their
 # finest band was 2.5 cm. 3-6 minutes on 2 cores (this VM's speed varies by
-# 2x). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
+# 2x). Cheaper, at a small cost in fidelity: mesh.adapt.criteria[0].max_level=2
+# keeps the gas shock above the layer at 4.2 mm (to 1.5 ms: 0.16 of the
+# uniform cell updates; density within 6.7e-4, solids within 2.6e-4; the
+# mean 80 um edge height 0.3-0.7 m behind the shock 5.37 mm against the
+# uniform run's 5.62, the 10 um one 4.06 against 3.96; the default gives
+# 5.61 and 3.94). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
 #   "mesh.cells=[600, 40]" mesh.max_level=5 mesh.refine[0].level=5
 # --check: 1.8 million cells at the start (4.3 million with ghosts, about
 # 4.6 GB) against 24.6 million uniform; some 4e4 steps of 2-3e6 cells,

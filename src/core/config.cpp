@@ -486,6 +486,11 @@ void read_refinement(const Deck& deck, RunConfig& cfg) {
       throw InputError(deck.where(n), path + ".derefine",
                        "expected a derefine threshold below the refine threshold (" + number(k.refine) + "), got " +
                            number(k.derefine));
+    k.max_level = n["max_level"] ? n["max_level"].as<int>() : r.max_level;
+    if (k.max_level > r.max_level)
+      throw InputError(deck.where(n["max_level"]), path + ".max_level",
+                       "expected a level up to mesh.max_level = " + std::to_string(r.max_level) + ", got " +
+                           std::to_string(k.max_level));
     r.criteria.push_back(k);
   }
 }

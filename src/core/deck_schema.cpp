@@ -149,6 +149,9 @@ std::vector<KeySpec> build_schema() {
   s.real("mesh.adapt.criteria[].refine", "", -1e300, 1e300, "refine where the indicator exceeds this").required = true;
   s.real("mesh.adapt.criteria[].derefine", "", -1e300, 1e300,
          "coarsen where the indicator stays below this (default: half the refine threshold)", true);
+  s.integer("mesh.adapt.criteria[].max_level", "", 1, 12,
+            "the finest level this criterion refines to; it neither refines nor holds blocks finer than that "
+            "(default: mesh.max_level)");
 
   s.section("boundary", "boundary condition per domain face");
   for (const char* face : {"x_lower", "x_upper", "y_lower", "y_upper", "z_lower", "z_upper"}) {

@@ -37,12 +37,15 @@ std::vector<int> adaptation_flags(const Mesh& mesh, const RefinementConfig& refi
             for (size_t c = 0; c < per_criterion.size(); ++c)
               seen[c] = std::max(seen[c], per_criterion[c][leaf][facing]);
         }
+    const int level = mesh.boxes()[b].level, held = zone_level(mesh.grid(), refinement, mesh.boxes()[b]);
+    // A criterion refines below its max_level, and holds a block at most
+    // at that level: finer blocks may coarsen whatever it sees.
     bool refine = false, coarsen = !per_criterion.empty();
     for (size_t c = 0; c < per_criterion.size(); ++c) {
-      refine = refine || seen[c] > refinement.criteria[c].refine;
-      coarsen = coarsen && seen[c] < refinement.criteria[c].derefine;
+      const auto& k = refinement.criteria[c];
+      refine = refine || (seen[c] > k.refine && level < k.max_level);
+      coarsen = coarsen && (seen[c] < k.derefine || level > k.max_level);
     }
-    const int level = mesh.boxes()[b].level, held = zone_level(mesh.grid(), refinement, mesh.boxes()[b]);
     if (refine || level < held)
       flags[b] = 1;
     else if (coarsen && level > held)

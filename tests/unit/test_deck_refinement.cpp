@@ -38,6 +38,9 @@ TEST(DeckRefinement, AGoodDeckResolvesZonesAndCriteria) {
   EXPECT_EQ(cfg.refinement.criteria[0].method, gs::IndicatorMethod::Loehner);
   EXPECT_EQ(cfg.refinement.criteria[1].method, gs::IndicatorMethod::Gradient);
   EXPECT_DOUBLE_EQ(cfg.refinement.criteria[1].derefine, 50.0);  // default: half the refine threshold
+  EXPECT_EQ(cfg.refinement.criteria[0].max_level, 2);           // default: mesh.max_level
+  const auto capped = gs::testing::run_config(kAmr, {"mesh.adapt.criteria[1].max_level=1"});
+  EXPECT_EQ(capped.refinement.criteria[1].max_level, 1);
 }
 
 TEST(DeckRefinement, BadKeysAreRefusedWithWhatWasExpected) {
@@ -56,6 +59,8 @@ TEST(DeckRefinement, BadKeysAreRefusedWithWhatWasExpected) {
   EXPECT_TRUE(has(e, "mesh.adapt.criteria[0].derefine") && has(e, "below the refine threshold")) << e;
   e = deck_error(kAmr, {"mesh.adapt.criteria=[{field: gas.rho, method: curvature, refine: 0.2}]"});
   EXPECT_TRUE(has(e, "mesh.adapt.criteria[0].method")) << e;
+  e = deck_error(kAmr, {"mesh.adapt.criteria[0].max_level=3"});
+  EXPECT_TRUE(has(e, "mesh.adapt.criteria[0].max_level") && has(e, "up to mesh.max_level = 2")) << e;
   e = deck_error(kAmr, {"mesh.adapt.criteria=[]"});
   EXPECT_TRUE(has(e, "mesh.adapt.criteria") && has(e, "at least one criterion")) << e;
   e = deck_error(kAmr, {"mesh.adapt.buffer=9"});

@@ -332,6 +332,25 @@ TEST(AmrAdaptive, BoundaryGhostsRefineNothingWhileTheSameJumpInsideDoes) {
   EXPECT_EQ(level_at(inner_jump, 0.6), 1);
 }
 
+// A criterion's max_level caps what it refines: Sod's adaptive run with
+// the density criterion capped at level 1 has no level-2 block at any
+// output and follows the shock on level 1, while the same deck uncapped
+// puts the shock on level 2 (the test above).
+TEST(AmrAdaptive, ACriterionRefinesNoFinerThanItsMaxLevel) {
+  const std::string adapt =
+      ", max_level: 2, adapt: {every: 2, buffer: 2, criteria: [{field: gas.rho, method: loehner, refine: 0.3, "
+      "derefine: 0.1, max_level: 1}]}";
+  auto amr = gs::testing::make_simulation(sod_deck(100, 10, adapt));
+  int finest = 0;
+  for (double t : {0.05, 0.1, 0.2}) {
+    gs::testing::run_to(amr, t);
+    for (const auto& box : amr.mesh().boxes()) finest = std::max(finest, box.level);
+  }
+  EXPECT_EQ(finest, 1);
+  EXPECT_EQ(level_at(amr, 0.850), 1);  // the shock
+  EXPECT_EQ(level_at(amr, 0.05), 0);
+}
+
 // A dense disc carrying particles across a periodic box at (2, 1) m/s, the
 // levels following its edge (the density's Loehner indicator and the bins'
 // alpha gradient): blocks refine ahead of the disc and coarsen behind it.

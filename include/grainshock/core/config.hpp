@@ -70,6 +70,7 @@ struct RefinementConfig {
     std::string field;  // gas.rho, gas.p, solid.alpha_total, binN.alpha
     IndicatorMethod method = IndicatorMethod::Loehner;
     double refine = 0.8, derefine = 0.4;
+    int max_level = 64;  // refines up to this level and holds blocks there, not finer (deck default: mesh.max_level)
   };
   std::vector<Criterion> criteria;
   long every = 0;  // steps between regrids (0: never)

@@ -16,9 +16,10 @@ namespace grainshock {
 using BlockIndicators = std::vector<std::array<double, 27>>;
 
 // Per block: +1 where a criterion exceeds its refine threshold in the block
-// or in the buffer of a neighbour facing it, or a zone asks for a finer
-// level; -1 where every criterion is below its derefine threshold there and
-// no zone holds the block at its level; 0 otherwise.
+// or in the buffer of a neighbour facing it (and the block is below the
+// criterion's max_level), or a zone asks for a finer level; -1 where every
+// criterion is below its derefine threshold there or the block is finer
+// than its max_level, and no zone holds the block at its level; 0 otherwise.
 std::vector<int> adaptation_flags(const Mesh& mesh, const RefinementConfig& refinement,
                                   const std::vector<BlockIndicators>& per_criterion);
 
