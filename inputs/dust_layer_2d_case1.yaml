@@ -13,10 +13,13 @@
 # purpose: refining a block refines its whole height, so the finest level
 # covers at least its parent block's height (8 finest cells, here 1.67 cm
 # for the 1.27 cm layer); buffer 1, since a buffer of 2 or more cells of a
-# 4-cell-tall block would refine the row above the layer too; the solids
+# 4-cell-tall block would refine the row above the layer too (the shock
+# moves ~2 cells in the 4 steps between regrids, but its Loehner indicator
+# flags enough cells ahead: every 2 gives the same to 1.5 ms); the solids
 # criterion at 1e-3, since at 2e-4 the layer's top creeping up ahead of the
-# shock (one cell gains alpha 1e-3 by 3 ms, see the dust-layer issue)
-# refined the whole row above it after 2 ms. To 1.5 ms: 0.19 of the cell
+# shock (the dense-packing flux F carries alpha 1e-3 into the empty cell
+# above it by 3 ms; granular.dense_packing.dissipation=false: none) refined
+# the whole row above it after 2 ms. To 1.5 ms: 0.19 of the cell
 # updates of the same run on a uniform 2.08 mm mesh, with the final density
 # within 2.6e-4 and the solids fraction within 1.2e-4 (relative L1;
 # perf/run_amr.sh); over the whole run, 0.21 (3072 steps). The earlier
