@@ -17,7 +17,7 @@
 # moves ~2 cells in the 4 steps between regrids, but its Loehner indicator
 # flags enough cells ahead: every 2 gives the same to 1.5 ms); the solids
 # criterion at 1e-3, since at 2e-4 the layer's top creeping up ahead of the
-# shock (the dense-packing flux F carries alpha 1e-3 into the empty cell
+# shock (the dense-packing flux F carries alpha 5e-4 into the empty cell
 # above it by 3 ms; granular.dense_packing.dissipation=false: none) refined
 # the whole row above it after 2 ms. To 1.5 ms: 0.19 of the cell
 # updates of the same run on a uniform 2.08 mm mesh, with the final density
