@@ -16,10 +16,11 @@
 # 4-cell-tall block would refine the row above the layer too (the shock
 # moves ~2 cells in the 4 steps between regrids, but its Loehner indicator
 # flags enough cells ahead: every 2 gives the same to 1.5 ms); the solids
-# criterion at 1e-3, since at 2e-4 the layer's top creeping up ahead of the
-# shock (the dense-packing flux F carries alpha 5e-4 into the empty cell
-# above it by 3 ms; granular.dense_packing.dissipation=false: none) refined
-# the whole row above it after 2 ms. To 1.5 ms: 0.19 of the cell
+# criterion at 1e-3 (chosen when the dense-packing flux F still acted below
+# the friction onset and crept the layer's top up ahead of the shock, alpha
+# 5e-4 in the empty cell above it by 3 ms, which at 2e-4 refined the whole
+# row above the layer after 2 ms; F now starts at alpha_c, docs/model.md,
+# and the top stays put). To 1.5 ms: 0.19 of the cell
 # updates of the same run on a uniform 2.08 mm mesh, with the final density
 # within 2.6e-4 and the solids fraction within 1.2e-4 (relative L1;
 # perf/run_amr.sh); over the whole run, 0.21 (3072 steps). The earlier

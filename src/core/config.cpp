@@ -304,6 +304,7 @@ void read_granular(const Deck& deck, RunConfig& cfg) {
   g.friction.delta = deck.real("granular.friction.delta");
   g.dense_dissipation = deck.boolean("granular.dense_packing.dissipation");
   g.dense_modification = deck.boolean("granular.dense_packing.modification");
+  g.dense_dissipation_from_onset = deck.string("granular.dense_packing.dissipation_onset") == "friction";
   g.drag = deck.boolean("granular.terms.drag");
   g.bin_drag = deck.boolean("granular.terms.bin_drag");
   g.heat_transfer = deck.boolean("granular.terms.heat_transfer");

@@ -222,6 +222,10 @@ std::vector<KeySpec> build_schema() {
   s.section("granular.dense_packing", "stabilisation of AUSM+-up near the packing limit (HO16)");
   s.boolean("granular.dense_packing.dissipation", "true", "extra mass-flux dissipation F");
   s.boolean("granular.dense_packing.modification", "true", "packing-dependent Kp, Ku, sigma (G)");
+  s.choice("granular.dense_packing.dissipation_onset", "friction", {"friction", "none"},
+           "friction: F only on faces where the larger total solids fraction exceeds the friction onset alpha_c "
+           "(where G acts too); none: F at any alpha, the literal form (a resting layer's top then creeps "
+           "upward)");
   s.section("granular.terms", "which coupling terms a scene turns on");
   s.boolean("granular.terms.drag", "true", "gas-particle drag (Gidaspow)");
   s.boolean("granular.terms.bin_drag", "true", "particle-particle drag between bins (Syamlal)");

@@ -73,6 +73,7 @@ GranularModel make_granular_model(const GranularConfig& g) {
   if (!g.friction_enabled) m.friction.Fr = 0.0;
   m.dense.dissipation_F = g.dense_dissipation;
   m.dense.modification_G = g.dense_modification;
+  m.dense.F_from_friction_onset = g.dense_dissipation_from_onset;
   m.dense.alpha_c = g.friction.alpha_c;
   return m;
 }

@@ -458,6 +458,40 @@ TEST(AusmDensePacking, DissipationFVanishesAndHasHandValue) {
   }
 }
 
+// F from the friction onset (granular.dense_packing.dissipation_onset:
+// friction, the default). Fails if F acts on a face whose larger total
+// solids fraction is at or below alpha_c (a resting alpha 0.47 layer's top
+// would creep upward), if it differs from the literal F past it, or if the
+// time step's speed lambda does not switch with it.
+TEST(AusmDensePacking, DissipationFromTheFrictionOnsetOnly) {
+  gg::DensePacking literal, onset;
+  onset.F_from_friction_onset = true;
+  auto F_part = [](const gg::AusmSide& L, const gg::AusmSide& R, const gg::DensePacking& dp) {
+    gg::DensePacking off = dp;
+    off.dissipation_F = false;
+    return flux(L, R, 0, dp).mass - flux(L, R, 0, off).mass;
+  };
+  // A layer's top: alpha 0.47 against empty, and a dense cell just at alpha_c.
+  for (const double at : {0.47, 0.5}) {
+    const gg::AusmSide L = make_side(0.5 * at, kRho, -0.01, 0, 0, 1e-7, 3e5, 50.0, 2e-3, at);
+    const gg::AusmSide R = make_side(0.0, kRho, 0, 0, 0, 0, 3e5, 0.0, 0.0, 0.0);
+    EXPECT_GT(F_part(L, R, literal), 0.0) << at;
+    EXPECT_EQ(F_part(L, R, onset), 0.0) << at;
+    EXPECT_GT(gg::dense_packing_speed(2e-3, 0.01, at, 0.65, literal), 0.0) << at;
+    EXPECT_EQ(gg::dense_packing_speed(2e-3, 0.01, at, 0.65, onset), 0.0) << at;
+  }
+  // Past the onset on either side of the face, and at packing: the literal F.
+  for (const double at : {0.52, 0.62, 0.65}) {
+    const gg::AusmSide L = make_side(0.32, kRho, 6, 0, 0, 0.5, 3e5, 1e5, 40.0, at);
+    const gg::AusmSide R = make_side(0.2, kRho, 6, 0, 0, 0.5, 3e5, 1e5, 40.0, 0.3);
+    EXPECT_GT(F_part(L, R, onset), 0.0) << at;
+    EXPECT_EQ(F_part(L, R, onset), F_part(L, R, literal)) << at;
+    EXPECT_EQ(F_part(R, L, onset), F_part(R, L, literal)) << at;
+    EXPECT_EQ(gg::dense_packing_speed(40.0, 6.0, at, 0.65, onset),
+              gg::dense_packing_speed(40.0, 6.0, at, 0.65, literal)) << at;
+  }
+}
+
 // Upwinding choices: alpha rho and alpha_face follow the sign of M12, Psi
 // and u_face the sign of mdot. F can make them differ: M12 > 0 while a big
 // alpha rho jump towards the left makes mdot < 0.

@@ -131,9 +131,9 @@ TEST(Gravity, HydrostaticColumnStaysAtRest) {
 //     (gravity is a load applied at once; an acoustic system's response to
 //     a step load overshoots its static value by at most 2x);
 //   - Theta stays at zero to 1e-4 m^2/s^2 (nothing collides).
-// Measured at 0.78 mm cells (1D; CFL 0.8 / 0.4 / 0.2): |u_80um| 1.72 /
-// 1.67 / 1.63e-2 of g t = 2.03e-2, int |d alpha_80um| 7.97 / 7.29 / 7.00e-6
-// of 9.9e-6 m, floor p +71.6 / 77.5 / 80.6 Pa against 76 Pa: hindered
+// Measured at 0.78 mm cells (1D; CFL 0.8 / 0.4 / 0.2): |u_80um| 1.37 /
+// 1.29 / 1.25e-2 of g t = 2.03e-2, int |d alpha_80um| 7.86 / 7.28 / 6.99e-6
+// of 9.9e-6 m, floor p +71.9 / 77.7 / 81.0 Pa against 76 Pa: hindered
 // settling, and the layer and the air above it ringing at their acoustic
 // periods (which is why the snapshot velocities depend on dt).
 // The 2D run with x periodic must repeat the 1D column: its horizontal
@@ -209,4 +209,52 @@ TEST(Gravity, RestingLayerStaysPut) {
       EXPECT_LT(horizontal, 1e-12);
     }
   }
+}
+
+// The same layer at the layer deck's cell (2.08 mm, inputs/dust_layer_2d_case1.yaml
+// at its finest level), for 3 ms: nothing lifts it, every bin settles, so no
+// solids may appear above its initial top. The bound 1e-9 (the decks' cloud
+// edge) is far below the thesis' layer edge alpha_l = 5e-5 that the lifting
+// heights read: a top that creeps past it moves the edge ahead of the shock.
+// HO16's dense-packing flux F at any alpha (dissipation_onset: none) is a
+// mass diffusion at the compaction speed of the settling layer's Theta
+// and fails this: the first cell above the top holds alpha 5.6e-5 / 2.1e-4
+// / 4.3e-4 at 1 / 2 / 3 ms. From the friction onset (the default), F leaves
+// the alpha 0.47 layer alone and the cells above the top stay empty.
+TEST(Gravity, RestingLayerTopGainsNoSolids) {
+  auto top_excess = [](const std::string& onset, double& theta) {
+    auto sim = gs::testing::make_simulation(
+        "problem: {t_end: 3.0e-3}\n"
+        "mesh: {dim: 1, cells: [48], block_cells: [12], lower: [0.0], upper: [0.1]}\n"
+        "boundary: {x_lower: reflecting, x_upper: reflecting}\n"
+        "granular:\n"
+        "  bins: [{diameter: 80.0e-6, density: 1300.0}, {diameter: 10.0e-6, density: 1300.0}]\n"
+        "  terms: {gravity: true}\n"
+        "  gravity: [-9.81]\n"
+        "  dense_packing: {dissipation_onset: " +
+        onset +
+        "}\n"
+        "initial:\n"
+        "  state: {T: 295.0, p: 67000.0}\n"
+        "  regions:\n"
+        "    - {shape: box, lower: [0.0], upper: [0.0127], state: {T: 295.0, p: 67000.0, bins: [{alpha: 0.235}, "
+        "{alpha: 0.235}]}}\n");
+    gs::testing::run_to(sim, 3.0e-3);
+    const auto s = gs::take_snapshot(sim);
+    const auto& a1 = field_values(s, "bin1.alpha");
+    const auto& a2 = field_values(s, "bin2.alpha");
+    double above = 0;
+    theta = std::max(max_abs(field_values(s, "bin1.theta")), max_abs(field_values(s, "bin2.theta")));
+    for (size_t o = 0; o < a1.size(); ++o)
+      if (gs::testing::snapshot_center(s, o, 0) > 0.0127) above = std::max(above, a1[o] + a2[o]);
+    EXPECT_EQ(sim.retried_steps(), 0) << onset;
+    return above;
+  };
+  double theta_onset = 0, theta_any = 0;
+  const double onset = top_excess("friction", theta_onset), any = top_excess("none", theta_any);
+  std::printf("resting layer at 2.08 mm, 3 ms: largest alpha_total above the top %.3e (F from the friction onset), "
+              "%.3e (F at any alpha); max Theta %.2e / %.2e\n",
+              onset, any, theta_onset, theta_any);
+  EXPECT_LT(onset, 1e-9);
+  EXPECT_GT(any, 5e-5);  // the creep this guards against is real
 }

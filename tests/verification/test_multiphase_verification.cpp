@@ -216,16 +216,19 @@ TEST(MultiphasePressureEquilibrium, TwoDimensionalCircularRegionDiagonalVelocity
 // (below the friction onset) under a uniform gas at rest, with Theta chosen
 // per region so the solids pressure is the same everywhere: no force on
 // anything, and c_s > 0, so F = c_raw (alpha_M/alpha_max)(arL - arR)/2 is
-// the only flux. The solids volume F moves must displace as much gas;
+// the only flux, here at any alpha (dissipation_onset: none; by default F
+// starts at alpha_c, where friction would add forces). The solids
+// volume F moves must displace as much gas;
 // otherwise alpha_g changes with no matching gas mass and energy and the gas
 // pressure jumps by O(dt) in the first step. With the displacement, the gas
 // can only respond to the bin's motion: F mixes alpha and Theta at the jumps,
 // p_s (non-linear in alpha) is no longer uniform there, the bin accelerates
 // (O(dt)) and moves gas (O(dt^2)). Measured (one step at the CFL dt, 5 mm
-// cells): |d alpha| 2.1e-3; |dp|/p 6.8e-6 and |u_g| 1.9e-4 m/s, falling
-// 3.1x and 8x when dt halves; with the displacement flux removed 3.6e-3
-// (the estimate gamma |d alpha|/alpha_g = 5e-3) and 0.12 m/s, falling 1.6x
-// and 3.2x. Bounds: |dp|/p < 1e-2 |d alpha| (3x the physical response,
+// cells; CFL 0.8): |d alpha| 3.2e-3; |dp|/p 1.2e-5 and |u_g| 7.9e-4 m/s,
+// falling 2.5x and 8x when dt halves (at CFL 0.5, when this was written:
+// 2.1e-3; 6.8e-6 and 1.9e-4, 3.1x and 8x; with the displacement flux
+// removed 3.6e-3 (the estimate gamma |d alpha|/alpha_g = 5e-3) and
+// 0.12 m/s, falling 1.6x and 3.2x). Bounds: |dp|/p < 1e-2 |d alpha| (3x the physical response,
 // 180x below the inconsistency), |u_g| < 1e-3 m/s, ratio > 2.5.
 TEST(MultiphasePressureEquilibrium, DensePackingFluxKeepsPressureUniform) {
   const double rho_s = 2500, d = 1e-3, e = 1.0;
@@ -245,6 +248,7 @@ TEST(MultiphasePressureEquilibrium, DensePackingFluxKeepsPressureUniform) {
                 "boundary: {x_lower: periodic, x_upper: periodic}\n"
                 "granular:\n"
                 "  bins: [{diameter: %g, density: %g, cv: 800.0, restitution: %g}]\n"
+                "  dense_packing: {dissipation_onset: none}\n"
                 "initial:\n"
                 "  state: {T: 300.0, p: 1.0e5, bins: [{alpha: %.17g, theta: %.17g}]}\n"
                 "  regions:\n"

@@ -50,6 +50,7 @@ struct GranularConfig {
   bool friction_enabled = true;
   granular::FrictionParams friction;
   bool dense_dissipation = true, dense_modification = true;
+  bool dense_dissipation_from_onset = true;  // F only past alpha_c (dense_packing.dissipation_onset: friction)
   bool drag = true, bin_drag = true, heat_transfer = true, pte = true, gravity_on = false;
   double gravity[3] = {0, 0, 0};
   bool lift = false;  // only in 2D/3D: the gas velocity has no curl in 1D

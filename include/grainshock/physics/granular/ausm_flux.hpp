@@ -28,6 +28,11 @@
 //     F = c_raw [1 + |M12|(1 - G/2)] (alpha_M/alpha_max) (arL - arR)/2.
 //   modification_G = false -> G = 2 (dilute Kp = 0.25, Ku = 0.75,
 //   sigma = 0.75; also in F);  dissipation_F = false -> F = 0.
+//   F_from_friction_onset = true (the deck's default): F only on faces
+//   with alpha_M > alpha_c, where friction acts on a side and G departs from
+//   2 (docs/model.md, "Dense-packing flux at a layer's free surface": at any
+//   alpha, F diffuses a resting layer's top upward at the compaction speed
+//   of its settling Theta).
 //
 // Exact forms used (algebraically identical to 4.20-4.23, checked against the
 // literal polynomials in tests/unit/test_ausm_flux.cpp):
@@ -94,6 +99,7 @@ struct DensePacking {
   bool modification_G = true;  // G-dependent Kp, Ku, sigma (else dilute, G = 2)
   double alpha_c = 0.5;        // friction onset
   double D = 1.0;
+  bool F_from_friction_onset = false;  // F only where alpha_M > alpha_c; false: at any alpha (literal)
 };
 
 struct AusmFaceFlux {
@@ -110,6 +116,7 @@ struct AusmFaceFlux {
 
 struct AusmCoefficients {
   double G, Kp, Ku, sigma;
+  double F_weight;  // 0 at alpha_M <= alpha_c with F_from_friction_onset, else 1
 };
 
 namespace ausm_detail {
@@ -162,6 +169,7 @@ KOKKOS_FORCEINLINE_FUNCTION AusmCoefficients ausm_dense_coefficients(
   k.Kp = 0.25 + 0.75 * h;
   k.Ku = 0.75 + 0.25 * h;
   k.sigma = 0.75 * 0.5 * G;
+  k.F_weight = dp.F_from_friction_onset && !(alpha_M > dp.alpha_c) ? 0.0 : 1.0;
   return k;
 }
 
@@ -206,7 +214,7 @@ KOKKOS_FORCEINLINE_FUNCTION void ausm_up_flux(const AusmSide& L, const AusmSide&
 
   // Extra dissipation F (HO16 / PHYSICS.md); c_raw = 0 -> F = 0.
   const bool dissipating = dp.dissipation_F && c_raw > 0.0 && alpha_max > 0.0;  // alpha_M >= 0 (nonneg)
-  const double F = dissipating ? c_raw * (1.0 + detail::dabs(M12) * (1.0 - 0.5 * k.G)) *
+  const double F = dissipating ? k.F_weight * c_raw * (1.0 + detail::dabs(M12) * (1.0 - 0.5 * k.G)) *
                                      (alpha_M / (alpha_max > 0.0 ? alpha_max : 1.0)) * 0.5 * (arL - arR)
                                : 0.0;
 
@@ -243,7 +251,7 @@ KOKKOS_INLINE_FUNCTION double dense_packing_speed(double c, double u_normal, dou
   if (!dp.dissipation_F || !(c > 0.0) || !(alpha_max > 0.0)) return 0.0;
   const double a = detail::nonneg(alpha_solid_total);
   const AusmCoefficients k = ausm_dense_coefficients(a, alpha_max, dp);
-  return (c + detail::dabs(u_normal) * (1.0 - 0.5 * k.G)) * (a / alpha_max);
+  return k.F_weight * (c + detail::dabs(u_normal) * (1.0 - 0.5 * k.G)) * (a / alpha_max);
 }
 
 }  // namespace granular
