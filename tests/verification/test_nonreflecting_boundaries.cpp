@@ -4,9 +4,10 @@
 // time compared, relative to the incident amplitude; zero-gradient
 // (outflow) faces are measured beside it. A 1D acoustic pulse leaves with
 // less than 1 % reflected (an independent requirement); a 2D pulse (oblique
-// incidence) and Sod's shock reflect more, 5.7 % and 2.9 %, as zero gradient
-// does (5.0 %, 3.1 %): those bounds are regression guards at 1.3x the
-// measured values. The relaxation toward the target is checked on its own.
+// incidence) and Sod's shock reflect more, 4.3 % and 2.4 % (zero gradient
+// 5.0 %, 3.1 %; before the leaving waves were continued with the last
+// cells' slope, 5.7 % and 2.9 %): those bounds are regression guards at
+// 1.3x the measured values. The relaxation toward the target is checked on its own.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -102,12 +103,15 @@ TEST(NonReflectingBoundaries, AcousticPulseLeaves1D) {
 // Oblique incidence: the characteristic state sees only the normal
 // direction, so a wave meeting a face at an angle partly reflects (at 45
 // degrees, in the corners, the most). The measured reflection is the
-// regression bound (1.3x), not the 1 % the straight waves meet.
+// regression bound (1.3x), not the 1 % the straight waves meet. It does not
+// fall with the cell: 4.3 / 5.3 / 6.3 % at 40 / 80 / 160 cells (zero
+// gradient 5.0 / 6.4 / 6.4 %), the largest difference at the faces' middle
+// cells, where the 2D pulse's slowly decaying wake keeps leaving.
 TEST(NonReflectingBoundaries, AcousticPulseLeaves2D) {
   const double nonreflecting = pulse_reflection(2, 40, "nonreflecting", 1.0);
   const double zero_gradient = pulse_reflection(2, 40, "outflow", 1.0);
   std::printf("2D pulse: reflected / incident = %.3e nonreflecting, %.3e zero-gradient\n", nonreflecting, zero_gradient);
-  EXPECT_LT(nonreflecting, 1.3 * 5.652e-2);
+  EXPECT_LT(nonreflecting, 1.3 * 4.333e-2);
 }
 
 namespace {
@@ -177,13 +181,14 @@ double sod_reflection(const std::string& bc, const std::string& extra_override =
 
 }  // namespace
 
-// The shock's smeared profile leaving through the face makes a rarefaction
-// of ~3 % of its jump (1 % with first-order reconstruction): no better than
-// zero gradient, a known limit of a characteristic state built from the
-// last cell. Regression bound 1.3x the measured value.
+// The shock's smeared profile leaving through the face makes a wave of
+// 2.4 % of its jump (zero gradient 3.1 %; 2.2 % already at t = 0.35, so it
+// is the shock's exit, not the contact's, and the relaxation toward the
+// far state is not it: sigma = 0 gives 2.6 %), a known limit of a ghost
+// state built from the last cells. Regression bound 1.3x the measured value.
 TEST(NonReflectingBoundaries, SodWavesLeave1D) {
   const double nonreflecting = sod_reflection("nonreflecting");
   const double zero_gradient = sod_reflection("outflow");
   std::printf("Sod: reflected / incident = %.3e nonreflecting, %.3e zero-gradient\n", nonreflecting, zero_gradient);
-  EXPECT_LT(nonreflecting, 1.3 * 2.913e-2);
+  EXPECT_LT(nonreflecting, 1.3 * 2.378e-2);
 }

@@ -48,6 +48,31 @@ struct NonReflectingGhosts {
     return 1.0 - alpha_s;
   }
 
+  // The gas primitive state of interior cell (I, J, K) and its energy
+  // factor 1/(gamma - 1) (the mixture's, with several gases).
+  KOKKOS_INLINE_FUNCTION gas::GasPrimitive interior_gas(int b, int K, int J, int I, double& factor) const {
+    const double alpha_g = gas_fraction(b, K, J, I);
+    const double arho = U(b, vars.gas_density(), K, J, I);
+    gas::GasPrimitive w;
+    w.rho = arho / alpha_g;
+    double kinetic = 0;
+    for (int m = 0; m < vars.dim; ++m) {
+      w.u[m] = U(b, vars.gas_momentum(m), K, J, I) / arho;
+      kinetic += 0.5 * w.rho * w.u[m] * w.u[m];
+    }
+    const double e = U(b, vars.gas_energy(), K, J, I) / alpha_g - kinetic;
+    factor = 1.0 / (eos.gamma - 1.0);
+    if (vars.multigas()) {
+      double extra[gas::kMaxSpecies], Y[gas::kMaxSpecies];
+      for (int s = 1; s < vars.nspecies; ++s) extra[s - 1] = U(b, vars.gas_species_density(s), K, J, I) / arho;
+      gas::complete_mass_fractions(vars.nspecies, extra, Y);
+      factor = species.conservative_energy_factor ? gas::mixture_energy_factor(species, Y)
+                                                  : U(b, vars.gas_energy_factor(), K, J, I) / alpha_g;
+    }
+    w.p = e / factor;
+    return w;
+  }
+
   // (b, t1, t0): block and the two transverse indices (all cells, ghosts included).
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int t1, const int t0) const {
     if (!on_face(b)) return;
@@ -55,28 +80,24 @@ struct NonReflectingGhosts {
     const int a0 = d == 0 ? 1 : 0, a1 = d == 2 ? 1 : 2;  // the transverse axes
     idx[a0] = t0;
     idx[a1] = t1;
-    idx[d] = side ? grid.ng + grid.cells[d] - 1 : grid.ng;
+    const int inward = side ? -1 : 1;
+    const int face_cell = side ? grid.ng + grid.cells[d] - 1 : grid.ng;
+    idx[d] = face_cell;
     const int I = idx[0], J = idx[1], K = idx[2];
-    const double alpha_g = gas_fraction(b, K, J, I);
-    const double arho = U(b, vars.gas_density(), K, J, I);
-    gas::GasPrimitive in;
-    in.rho = arho / alpha_g;
-    double kinetic = 0;
-    for (int m = 0; m < vars.dim; ++m) {
-      in.u[m] = U(b, vars.gas_momentum(m), K, J, I) / arho;
-      kinetic += 0.5 * in.rho * in.u[m] * in.u[m];
-    }
-    const double e = U(b, vars.gas_energy(), K, J, I) / alpha_g - kinetic;
-    double factor_in = 1.0 / (eos.gamma - 1.0);
-    if (vars.multigas()) {
-      double extra[gas::kMaxSpecies], Y[gas::kMaxSpecies];
-      for (int s = 1; s < vars.nspecies; ++s) extra[s - 1] = U(b, vars.gas_species_density(s), K, J, I) / arho;
-      gas::complete_mass_fractions(vars.nspecies, extra, Y);
-      factor_in = species.conservative_energy_factor ? gas::mixture_energy_factor(species, Y)
-                                                     : U(b, vars.gas_energy_factor(), K, J, I) / alpha_g;
-    }
-    in.p = e / factor_in;
+    const int di = d == 0, dj = d == 1, dk = d == 2;
+    double factor_in = 0, factor_inner = 0;
+    const gas::GasPrimitive in = interior_gas(b, K, J, I, factor_in);
     const double gamma_in = 1.0 + 1.0 / factor_in;
+    // The two cells behind the face cell (a block of fewer than three cells
+    // along d: zero gradient).
+    gas::LeavingWaveSlope slope;
+    if (grid.cells[d] >= 3) {
+      const int s1 = inward, s2 = 2 * inward;
+      const gas::GasPrimitive inner1 = interior_gas(b, K + s1 * dk, J + s1 * dj, I + s1 * di, factor_inner);
+      const gas::GasPrimitive inner2 = interior_gas(b, K + s2 * dk, J + s2 * dj, I + s2 * di, factor_inner);
+      slope = gas::leaving_wave_slope(in, inner1, inner2, gamma_in, d, side ? 1.0 : -1.0);
+    }
+    const double arho = U(b, vars.gas_density(), K, J, I);
 
     gas::GasPrimitive goal = target.gas;
     if (hydrostatic.on) {
@@ -89,14 +110,16 @@ struct NonReflectingGhosts {
     }
     const double outward = side ? 1.0 : -1.0;
     const double relaxation = fmin(1.0, relaxation_per_length * geom.dx(b, d));
-    const gas::GasPrimitive g = gas::characteristic_ghost_state(in, goal, gamma_in, d, outward, relaxation);
-    const bool entering = outward * g.u[d] < 0.0;
-    const double factor_ghost =
-        vars.multigas() && entering ? gas::mixture_energy_factor(species, target.mass_fraction) : factor_in;
-    double v2 = 0;
-    for (int m = 0; m < vars.dim; ++m) v2 += g.u[m] * g.u[m];
     for (int layer = 0; layer < grid.ng; ++layer) {
-      idx[d] = side ? grid.ng + grid.cells[d] + layer : layer;
+      const double distance = layer + 1;  // cells past the face cell
+      const gas::GasPrimitive g =
+          gas::characteristic_ghost_state(in, goal, gamma_in, d, outward, relaxation, slope, distance);
+      const bool entering = outward * g.u[d] < 0.0;
+      const double factor_ghost =
+          vars.multigas() && entering ? gas::mixture_energy_factor(species, target.mass_fraction) : factor_in;
+      double v2 = 0;
+      for (int m = 0; m < vars.dim; ++m) v2 += g.u[m] * g.u[m];
+      idx[d] = side ? grid.ng + grid.cells[d] + layer : grid.ng - 1 - layer;
       const int gi = idx[0], gj = idx[1], gk = idx[2];
       const double ag = gas_fraction(b, gk, gj, gi);
       if (vars.multigas()) {
