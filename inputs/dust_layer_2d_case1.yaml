@@ -20,28 +20,35 @@
 # the friction onset and crept the layer's top up ahead of the shock, alpha
 # 5e-4 in the empty cell above it by 3 ms, which at 2e-4 refined the whole
 # row above the layer after 2 ms; F now starts at alpha_c, docs/model.md,
-# and the top stays put). To 1.5 ms: 0.19 of the cell
+# and the top stays put). To 1.5 ms: 0.18 of the cell
 # updates of the same run on a uniform 2.08 mm mesh, with the final density
-# within 2.6e-4 and the solids fraction within 1.2e-4 (relative L1;
-# perf/run_amr.sh); over the whole run, 0.21 (3072 steps). The earlier
+# within 3.0e-4 and the solids fraction within 1.2e-4 (relative L1;
+# perf/run_amr.sh); over the whole run, 0.200 (3071 steps; 0.21 while F
+# still crept the top up). The earlier
 # 240 x 16 root cells with 2 levels (3.1 mm) could not go below 0.29: their
 # finest band was 2.5 cm. 3-6 minutes on 2 cores (this VM's speed varies by
 # 2x). Cheaper, at a small cost in fidelity: mesh.adapt.criteria[0].max_level=2
-# keeps the gas shock above the layer at 4.2 mm (to 1.5 ms: 0.16 of the
-# uniform cell updates; density within 6.7e-4, solids within 2.6e-4; the
-# mean 80 um edge height 0.3-0.7 m behind the shock 5.37 mm against the
-# uniform run's 5.62, the 10 um one 4.06 against 3.96; the default gives
-# 5.61 and 3.94). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
+# keeps the gas shock above the layer at 4.2 mm (measured while F still
+# crept the top up, to 1.5 ms: 0.16 of the uniform cell updates; density
+# within 6.7e-4, solids within 2.6e-4; the mean 80 um edge height 0.3-0.7 m
+# behind the shock, there the dust blown off the layer's front end, 5.37 mm
+# against the uniform run's 5.62, the 10 um one 4.06 against 3.96). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
 #   "mesh.cells=[600, 40]" mesh.max_level=5 mesh.refine[0].level=5
 # --check: 1.8 million cells at the start (4.3 million with ghosts, about
 # 4.6 GB) against 24.6 million uniform; some 4e4 steps of 2-3e6 cells,
 # ~1e11 cell updates: 50-100 hours on 2 cores at 3-6e5 cell updates/s,
 # i.e. a cluster run (mpirun -np N; the deck does not change).
 #
-# Known gap (see the closing note of the dust-layer issue): at 1.56 mm the
-# layer edge behind the shock rises by one cell only, where the thesis
-# (Fig. 5.10) shows centimetres; only the dust blown off the layer's front
-# end at the inflow face rises (to 6-14 cm). Not yet understood. A first
+# Known gap (see the closing note of the dust-layer issue): the layer edge
+# behind the shock does not rise, where the thesis (Fig. 5.10) shows
+# centimetres. Mean edge 0.45-0.55 m behind the shock: at 2.08 mm (this
+# deck) at the initial top cell for both bins at every output to 4 ms; at
+# 1.04 mm (mesh.max_level=4 mesh.refine[0].level=4) 0.1-0.2 mm above it for
+# 80 um (a few columns one cell up) and not at all for 10 um to 2.5 ms.
+# What rises (to 2-14 cm, 1-1.5 m behind the shock) is the dust blown off
+# the layer's front end at the inflow face. The one-cell rise reported
+# before was the layer's top creeping (the dense-packing flux F below the
+# friction onset, now off there), not lifting. Not yet understood. A first
 # look with output.force_budget=true (README, docs/images/force_budget_case1.png):
 # at 2.5 ms, 13 and 28 cm behind the shock, lift raises the top cell's 80 um
 # grains by 1.3-1.5e3 m/s^2, while the intergranular stress, which the
