@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs dependencies (skipping what is present), then configures and
-# builds one CMake preset: scripts/build.sh [openmp|debug|cuda] [cmake build args]
+# builds one CMake preset: scripts/build.sh [openmp|debug|cuda|hip] [cmake build args]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 preset=${1:-openmp}
@@ -9,7 +9,8 @@ case "$preset" in
   openmp) bash "$here/scripts/setup_deps.sh" ;;
   debug) bash "$here/scripts/setup_deps.sh" --debug ;;
   cuda) bash "$here/scripts/setup_deps.sh" --cuda ;;
-  *) echo "build.sh: unknown preset '$preset' (expected openmp, debug or cuda)" >&2; exit 2 ;;
+  hip) bash "$here/scripts/setup_deps.sh" --hip ;;
+  *) echo "build.sh: unknown preset '$preset' (expected openmp, debug, cuda or hip)" >&2; exit 2 ;;
 esac
 cd "$here"
 cmake --preset "$preset" > /dev/null

@@ -4,6 +4,7 @@
 #
 #   scripts/setup_deps.sh            apt packages + Kokkos (OpenMP+Serial)
 #   scripts/setup_deps.sh --cuda     also the Kokkos CUDA build (needs nvcc)
+#   scripts/setup_deps.sh --hip      also Debian's ROCm hipcc and the Kokkos HIP build (gfx90a)
 #   scripts/setup_deps.sh --debug    also a Kokkos with debug + bounds checks
 #
 # Kokkos: if Kokkos_ROOT is set in the environment, nothing is built and that
@@ -14,12 +15,14 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 deps="$here/.deps"
 want_cuda=0
+want_hip=0
 want_debug=0
 for a in "$@"; do
   case "$a" in
     --cuda) want_cuda=1 ;;
+    --hip) want_hip=1 ;;
     --debug) want_debug=1 ;;
-    *) echo "setup_deps.sh: unknown option '$a' (expected --cuda or --debug)" >&2; exit 2 ;;
+    *) echo "setup_deps.sh: unknown option '$a' (expected --cuda, --hip or --debug)" >&2; exit 2 ;;
   esac
 done
 
@@ -31,6 +34,8 @@ apt_pkgs=(build-essential cmake pkg-config dpkg-dev xz-utils patch
           libopenmpi-dev openmpi-bin libhdf5-openmpi-dev
           libyaml-cpp-dev libcli11-dev libgtest-dev libfmt-dev
           python3-h5py python3-matplotlib python3-numpy python3-yaml)
+# ROCm 5.2 from Debian (about 650 MB): the HIP compiler, runtime and device libraries.
+[ "$want_hip" = 1 ] && apt_pkgs+=(hipcc libamdhip64-dev rocm-device-libs)
 missing=()
 for p in "${apt_pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -83,7 +88,7 @@ EOF
   rm -rf "$deps/src/extract" "$deps/src/dl"
 }
 
-build_kokkos() {  # $1 = flavour (openmp|cuda)
+build_kokkos() {  # $1 = flavour (openmp|debug|cuda|hip)
   local flavour=$1 prefix="$deps/kokkos-$1"
   if [ -f "$prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ] || [ -f "$prefix/lib64/cmake/Kokkos/KokkosConfig.cmake" ]; then
     log "Kokkos ($flavour) present in $prefix"
@@ -97,6 +102,17 @@ build_kokkos() {  # $1 = flavour (openmp|cuda)
               -DCMAKE_CXX_STANDARD=17 -DCMAKE_POSITION_INDEPENDENT_CODE=ON)
   if [ "$flavour" = debug ]; then
     opts+=(-DCMAKE_BUILD_TYPE=Debug -DKokkos_ENABLE_DEBUG=ON -DKokkos_ENABLE_DEBUG_BOUNDS_CHECK=ON)
+  fi
+  if [ "$flavour" = hip ]; then
+    for p in "$here"/cmake/patches/kokkos-3.4.01-hip-*.patch; do
+      log "applying $(basename "$p")"
+      patch -s -p1 -d "$src" < "$p"
+    done
+    # hipcc asks rocm_agent_enumerator for the GPUs present unless told the target.
+    export HCC_AMDGPU_TARGET=gfx90a
+    # Serial host space: Debian's hipcc (clang 15) has no omp.h without libomp-15-dev,
+    # and on a GPU node the host backend only runs setup and I/O.
+    opts+=(-DKokkos_ENABLE_OPENMP=OFF -DKokkos_ENABLE_HIP=ON -DKokkos_ARCH_VEGA90A=ON -DCMAKE_CXX_COMPILER=hipcc)
   fi
   if [ "$flavour" = cuda ]; then
     for p in "$here"/cmake/patches/kokkos-3.4.01-cuda13-*.patch; do
@@ -123,4 +139,5 @@ build_kokkos() {  # $1 = flavour (openmp|cuda)
 build_kokkos openmp
 [ "$want_debug" = 1 ] && build_kokkos debug
 [ "$want_cuda" = 1 ] && build_kokkos cuda
+[ "$want_hip" = 1 ] && build_kokkos hip
 log "done"

@@ -95,8 +95,12 @@ constexpr int kRowsPerTask = 8;
 
 #if defined(_OPENMP)
 #define GS_VECTOR_LOOP _Pragma("omp simd")
-#else
+#elif defined(__clang__)
+#define GS_VECTOR_LOOP _Pragma("clang loop vectorize(enable)")
+#elif defined(__GNUC__)
 #define GS_VECTOR_LOOP _Pragma("GCC ivdep")
+#else
+#define GS_VECTOR_LOOP
 #endif
 
 template <class F>
