@@ -16,6 +16,7 @@
 #include <Kokkos_Core.hpp>
 #include <cmath>
 
+#include "grainshock/numerics/reconstruction.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
 
 namespace grainshock::gas {
@@ -29,14 +30,6 @@ struct LeavingWaveSlope {
   double ut[3] = {0, 0, 0};
 };
 
-namespace characteristic_detail {
-
-KOKKOS_INLINE_FUNCTION double minmod(double a, double b) {
-  return a * b <= 0.0 ? 0.0 : (fabs(a) < fabs(b) ? a : b);
-}
-
-}  // namespace characteristic_detail
-
 // The leaving waves' slope from the face cell `in` and the two cells behind
 // it (`inner1` next to it, `inner2` beyond), minmod-limited per wave so that
 // a shock or a wave's crest leaving is continued no steeper than its last
@@ -46,7 +39,6 @@ KOKKOS_INLINE_FUNCTION double minmod(double a, double b) {
 KOKKOS_INLINE_FUNCTION LeavingWaveSlope leaving_wave_slope(const GasPrimitive& in, const GasPrimitive& inner1,
                                                            const GasPrimitive& inner2, double gamma, int d,
                                                            double outward) {
-  using characteristic_detail::minmod;
   const double c = sqrt(gamma * in.p / in.rho);
   const double rc = in.rho * c;
   // Outward differences: cell N - cell N-1 (near), cell N-1 - cell N-2 (far).
