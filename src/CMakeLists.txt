@@ -33,6 +33,7 @@ add_library(grainshock_lib STATIC
   mesh/regrid_transfer.cpp
   parallel/communicator.cpp
   physics/bin_face_flux.cpp
+  physics/mixture_cell_kernels.cpp
   problems/initial_conditions.cpp
   state/fields.cpp
 )

@@ -37,12 +37,8 @@ FieldView Simulation::force_budget() {
   };
   const auto& A = fields_.A;
   Kokkos::deep_copy(rhs, 0.0);
-  if (curved)
-    Kokkos::parallel_for("diagnostics::archimedes", interior,
-                         NonConservativeTerms<true>{fields_.W, fields_.C, A[0], A[1], A[2], rhs, v, mesh_.geometry()});
-  else
-    Kokkos::parallel_for("diagnostics::archimedes", interior,
-                         NonConservativeTerms<false>{fields_.W, fields_.C, A[0], A[1], A[2], rhs, v, mesh_.geometry()});
+  nonconservative_terms("diagnostics::archimedes", interior_range(g), curved, fields_.W, fields_.C, A[0], A[1], A[2],
+                        rhs, v, mesh_.geometry());
   take(ForceTerm::Archimedes);
   FieldView stress_flux[3];
   for (int d = 0; d < 3; ++d)

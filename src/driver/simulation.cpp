@@ -234,9 +234,8 @@ void Simulation::fill_ghosts_and_primitives() {
 void Simulation::convert_to_primitives(const CellRange& cells, ExchangeInFlight* in_flight) {
   const int dim = mesh_.grid().dim;
   if (granular()) {
-    Kokkos::parallel_for("granular::conserved_to_primitive", cell_policy(cells),
-                         MixtureToPrimitive{fields_.U, fields_.W, layout_, config_.eos, config_.granular.bins,
-                                            config_.species});
+    mixture_to_primitive("granular::conserved_to_primitive", cells, fields_.U, fields_.W, layout_, config_.eos,
+                         config_.granular.bins, config_.species);
     if (in_flight) in_flight->progress();
     with_bin_count(layout_.nbins, [&](auto nb) {
       Kokkos::parallel_for("granular::closures", cell_policy(cells),
@@ -411,17 +410,12 @@ void Simulation::compute_rhs() {
     Kokkos::parallel_for("gas::hoop_pressure", interior, gas::GasHoopPressure{fields_.W, fields_.dU, layout_, mesh_.geometry()});
   if (granular()) {
     const auto& A = fields_.A;
-    if (curved) {
-      Kokkos::parallel_for("granular::nonconservative_terms_curvilinear", interior,
-                           NonConservativeTerms<true>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_,
-                                                      mesh_.geometry()});
+    nonconservative_terms(curved ? "granular::nonconservative_terms_curvilinear" : "granular::nonconservative_terms",
+                          interior_range(g), curved, fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_,
+                          mesh_.geometry());
+    if (curved)
       Kokkos::parallel_for("granular::hoop_pressure", interior,
                            BinHoopPressure{fields_.C, fields_.dU, layout_, mesh_.geometry()});
-    } else {
-      Kokkos::parallel_for("granular::nonconservative_terms", interior,
-                           NonConservativeTerms<false>{fields_.W, fields_.C, A[0], A[1], A[2], fields_.dU, layout_,
-                                                       mesh_.geometry()});
-    }
   }
   if (layout_.multigas()) {
     const auto& A = fields_.A;

@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 
 #include "grainshock/mesh/cell_policy.hpp"
+#include "grainshock/mesh/geometry.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/granular/bin_count.hpp"
 
@@ -78,4 +80,133 @@ TEST(BinCount, FixedCountClosuresEqualTheRunTimeCountClosures) {
   compare_closures<2>(2, 5);
   compare_closures<3>(3, 7);
   compare_closures<4>(4, 11);
+}
+
+// The rows of OneGasMixtureToPrimitive and NonConservativeTerms with the
+// dimension and bin count fixed run on the vector lanes; they must give the
+// run-time kernels' values to rounding, ghosts and absent bins included.
+namespace {
+
+gs::BlockGrid test_grid(int dim, gs::GeometryKind kind) {
+  gs::BlockGrid g;
+  g.dim = dim;
+  g.geometry = kind;
+  for (int d = 0; d < dim; ++d) {
+    g.cells[d] = d == 0 ? 37 : 11;  // odd lengths: the lanes' remainder loop runs too
+    g.lower[d] = d == 0 ? 0.1 : 0.0;
+    g.upper[d] = 0.1 + 0.2 * (d + 1);
+    g.dx[d] = (g.upper[d] - g.lower[d]) / g.cells[d];
+  }
+  return g;
+}
+
+// Every entry of v (ghosts and unused components too) random in [lo, hi].
+void fill_random(const gs::FieldView& v, std::mt19937& rng, double lo, double hi) {
+  auto h = Kokkos::create_mirror_view(v);
+  std::uniform_real_distribution<double> u(lo, hi);
+  const std::size_t n = h.span();
+  for (std::size_t s = 0; s < n; ++s) h.data()[s] = u(rng);
+  Kokkos::deep_copy(v, h);
+}
+
+// a and b agree everywhere to rounding: within 1e-14 of the field's largest
+// magnitude (the vector lanes may contract a*b+c to FMA where the scalar
+// loop does not, or the other way round).
+void expect_equal_to_rounding(const gs::FieldView& a, const gs::FieldView& b, const std::string& what) {
+  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+  const std::size_t n = ha.span();
+  double largest = 0;
+  for (std::size_t s = 0; s < n; ++s) largest = std::max(largest, std::fabs(ha.data()[s]));
+  int differ = 0;
+  double worst = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    const double x = ha.data()[s], y = hb.data()[s];
+    ASSERT_TRUE(std::isfinite(x)) << what << ", entry " << s;
+    worst = std::max(worst, std::fabs(x - y));
+    if (!(std::fabs(x - y) <= 1e-14 * largest)) ++differ;
+  }
+  EXPECT_EQ(differ, 0) << what << ": largest difference " << worst << " against largest value " << largest;
+}
+
+gs::BinSet test_bins(int n) {
+  gs::BinSet bins;
+  bins.n = n;
+  for (int l = 0; l < n; ++l) bins.mat[l] = {5e-6 * (1 + 3 * l), 1300.0 + 700.0 * l, 0.9, 800.0 + 100.0 * l};
+  return bins;
+}
+
+void compare_primitives(int dim, int n, unsigned seed) {
+  const gs::BlockGrid g = test_grid(dim, gs::GeometryKind::Cartesian);
+  gs::VariableLayout vars;
+  vars.dim = dim;
+  vars.nbins = n;
+  const gs::BinSet bins = test_bins(n);
+  const gs::gas::IdealGas eos{};
+  std::mt19937 rng(seed);
+  gs::FieldView U = gs::make_field("U", g, vars.num_conserved());
+  fill_random(U, rng, -1.0, 1.0);  // momenta of both signs, some negative PTE
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), U);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const gs::CellRange all = gs::all_cell_range(g);
+  for (int j = all.lo[2]; j < all.hi[2]; ++j)
+    for (int i = all.lo[3]; i < all.hi[3]; ++i) {
+      h(0, vars.gas_density(), 0, j, i) = 0.5 + unit(rng);
+      h(0, vars.gas_energy(), 0, j, i) = 2e5 + 1e5 * unit(rng);
+      for (int l = 0; l < n; ++l) {
+        const double r = unit(rng);  // absent, at the presence edge, or present
+        h(0, vars.bin_density(l), 0, j, i) =
+            r < 0.2 ? 0.0 : r < 0.3 ? 1e-13 * bins.mat[l].density : 0.1 * r * bins.mat[l].density / n;
+        h(0, vars.bin_internal(l), 0, j, i) = 3e5 * unit(rng);
+      }
+    }
+  Kokkos::deep_copy(U, h);
+  gs::FieldView W0 = gs::make_field("W0", g, vars.num_primitive()), W1 = gs::make_field("W1", g, vars.num_primitive());
+  Kokkos::parallel_for("run-time counts", gs::cell_policy(all), gs::MixtureToPrimitive{U, W0, vars, eos, bins, {}});
+  gs::mixture_to_primitive("fixed counts", all, U, W1, vars, eos, bins, {});
+  expect_equal_to_rounding(W0, W1, std::to_string(dim) + "D, " + std::to_string(n) + " bins");
+}
+
+void compare_nonconservative_terms(int dim, int n, gs::GeometryKind kind, unsigned seed) {
+  const gs::BlockGrid g = test_grid(dim, kind);
+  const gs::BlockGeometry geom = gs::make_block_geometry(g);
+  gs::VariableLayout vars;
+  vars.dim = dim;
+  vars.nbins = n;
+  std::mt19937 rng(seed);
+  gs::FieldView W = gs::make_field("W", g, vars.num_primitive()), C = gs::make_field("C", g, vars.num_closures());
+  fill_random(W, rng, 0.0, 0.1);
+  fill_random(C, rng, 0.0, 1e3);
+  gs::FieldView A[3];
+  for (int d = 0; d < 3; ++d) {
+    A[d] = gs::make_field("A", g, vars.num_face());
+    fill_random(A[d], rng, -1e2, 1e2);
+  }
+  gs::FieldView dU0 = gs::make_field("dU0", g, vars.num_conserved()), dU1 = gs::make_field("dU1", g, vars.num_conserved());
+  fill_random(dU0, rng, -1.0, 1.0);
+  Kokkos::deep_copy(dU1, dU0);
+  const gs::CellRange interior = gs::interior_range(g);
+  const bool curved = gs::is_curvilinear(kind);
+  if (curved)
+    Kokkos::parallel_for("run-time counts", gs::cell_policy(interior),
+                         gs::NonConservativeTerms<true>{W, C, A[0], A[1], A[2], dU0, vars, geom});
+  else
+    Kokkos::parallel_for("run-time counts", gs::cell_policy(interior),
+                         gs::NonConservativeTerms<false>{W, C, A[0], A[1], A[2], dU0, vars, geom});
+  gs::nonconservative_terms("fixed counts", interior, curved, W, C, A[0], A[1], A[2], dU1, vars, geom);
+  expect_equal_to_rounding(dU0, dU1, std::to_string(dim) + "D, " + std::to_string(n) + " bins" + (curved ? ", curvilinear" : ""));
+}
+
+}  // namespace
+
+TEST(BinCount, VectorisedPrimitiveRecoveryGivesTheRunTimeValues) {
+  for (int dim = 1; dim <= 3; ++dim)
+    for (int n : {1, 2, 3, 8}) compare_primitives(dim, n, 13 * dim + n);
+}
+
+TEST(BinCount, VectorisedNonConservativeTermsGiveTheRunTimeValues) {
+  for (int dim = 1; dim <= 3; ++dim)
+    for (int n : {1, 2, 5, 8}) compare_nonconservative_terms(dim, n, gs::GeometryKind::Cartesian, 17 * dim + n);
+  compare_nonconservative_terms(1, 2, gs::GeometryKind::Spherical, 3);
+  compare_nonconservative_terms(2, 3, gs::GeometryKind::Axisymmetric, 5);
 }

@@ -74,12 +74,17 @@ struct BinFaceFlux {
   LimitedMuscl<LIM> muscl;
   granular::DensePacking dense;
   double free_surface_alpha;
+  // Bin 0's force-budget component of A, -1 without output.force_budget:
+  // taken once here, since GCC does not vectorise the one-bin rows when the
+  // index is formed from the layout inside the conditional store.
+  int face_pressure_of_bin0;
   double density[kBins], heat_capacity[kBins];
 
   BinFaceFlux(const FieldView& W_, const FieldView& C_, const FieldView& F_, const FieldView& A_,
               const VariableLayout& vars_, const GranularModel& model, const LimitedMuscl<LIM>& muscl_)
       : W(W_), C(C_), F(F_), A(A_), vars(vars_), muscl(muscl_), dense(model.dense),
-        free_surface_alpha(model.free_surface_alpha) {
+        free_surface_alpha(model.free_surface_alpha),
+        face_pressure_of_bin0(vars_.force_budget ? vars_.face_bin_pressure(0) : -1) {
     for (int l = 0; l < kBins; ++l) {
       density[l] = model.bins.mat[l].density;
       heat_capacity[l] = model.bins.mat[l].cv;
@@ -186,7 +191,7 @@ struct BinFaceFlux {
     const bool at_surface = a_min < a_fs;
     const double surface_share = at_surface ? granular::detail::nonneg(a_min) / a_fs : 1.0;
     f.momentum[DIR] = at_surface ? f.momentum[DIR] - (1.0 - surface_share) * f.p_face : f.momentum[DIR];
-    if (vars.force_budget) row_of(A, b, vars.face_bin_pressure(l), k, j)[i] = surface_share * f.p_face;
+    if (face_pressure_of_bin0 >= 0) row_of(A, b, face_pressure_of_bin0 + l, k, j)[i] = surface_share * f.p_face;
     row_of(F, b, vars.bin_density(l), k, j)[i] = f.mass;
     GS_UNROLL
     for (int d = 0; d < DIM; ++d) row_of(F, b, vars.bin_momentum(l, d), k, j)[i] = f.momentum[d];

@@ -1,7 +1,8 @@
 #pragma once
-// Kernels of a granular run (bins present): primitive recovery, cell
-// closures, and the non-conservative terms of eq. 4.2-4.7 (the AUSM+-up
-// bin fluxes are in bin_face_flux.hpp). A gas-only run launches none of them.
+// Kernels of a granular run (bins present): cell closures, lift and the
+// clip of negative bin mass (primitive recovery: mixture_primitives.hpp;
+// the non-conservative terms of eq. 4.2-4.7: nonconservative_terms.hpp; the
+// AUSM+-up bin fluxes: bin_face_flux.hpp). A gas-only run launches none of them.
 #include <Kokkos_Core.hpp>
 #include <cmath>
 
@@ -9,7 +10,9 @@
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/numerics/reconstruction.hpp"
 #include "grainshock/physics/coupling/granular_model.hpp"
+#include "grainshock/physics/coupling/mixture_primitives.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
+#include "grainshock/physics/coupling/nonconservative_terms.hpp"
 #include "grainshock/physics/gas/ideal_gas.hpp"
 #include "grainshock/physics/gas/species_primitives.hpp"
 #include "grainshock/physics/gas/species_set.hpp"
@@ -23,57 +26,6 @@
 #include "grainshock/state/variables.hpp"
 
 namespace grainshock {
-
-// W from U: gas (rho_g = alpha_g rho_g / alpha_g, velocity, p) and per bin
-// (alpha, velocity, Theta, T), ghosts included.
-struct MixtureToPrimitive {
-  FieldView U, W;
-  VariableLayout vars;
-  gas::IdealGas eos;
-  BinSet bins;
-  gas::SpeciesSet species;
-
-  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    double alpha_s = 0;
-    for (int l = 0; l < vars.nbins; ++l) alpha_s += U(b, vars.bin_density(l), k, j, i) / bins.mat[l].density;
-    const double alpha_g = 1.0 - alpha_s;
-    const double arho_g = U(b, vars.gas_density(), k, j, i);
-    const double rho_g = arho_g / alpha_g;
-    double kinetic = 0;
-    W(b, vars.prim_density(), k, j, i) = rho_g;
-    for (int d = 0; d < vars.dim; ++d) {
-      const double u = U(b, vars.gas_momentum(d), k, j, i) / arho_g;
-      W(b, vars.prim_velocity(d), k, j, i) = u;
-      kinetic += 0.5 * rho_g * u * u;
-    }
-    double p, T_gas;
-    if (vars.multigas()) {
-      const double factor = gas::multigas_primitives(U, W, vars, species, alpha_g, b, k, j, i);
-      p = (U(b, vars.gas_energy(), k, j, i) / alpha_g - kinetic) / factor;
-      double extra[gas::kMaxSpecies], Y[gas::kMaxSpecies];
-      for (int s = 1; s < vars.nspecies; ++s) extra[s - 1] = W(b, vars.prim_mass_fraction(s), k, j, i);
-      gas::complete_mass_fractions(vars.nspecies, extra, Y);
-      T_gas = p / (rho_g * gas::mixture_gas_constant(species, Y));
-    } else {
-      p = eos.pressure(rho_g, kinetic, U(b, vars.gas_energy(), k, j, i) / alpha_g);
-      T_gas = eos.temperature(rho_g, p);
-    }
-    W(b, vars.prim_pressure(), k, j, i) = p;
-    for (int l = 0; l < vars.nbins; ++l) {
-      const double arho = U(b, vars.bin_density(l), k, j, i);
-      const double alpha = arho / bins.mat[l].density;
-      const bool present = alpha > kAbsentAlpha;
-      W(b, vars.prim_alpha(l), k, j, i) = alpha;
-      for (int d = 0; d < vars.dim; ++d)
-        W(b, vars.prim_bin_velocity(l, d), k, j, i) = present ? U(b, vars.bin_momentum(l, d), k, j, i) / arho : 0.0;
-      const double theta = present ? (2.0 / 3.0) * U(b, vars.bin_pte(l), k, j, i) / arho : 0.0;
-      // Round-off below zero reads as 0; a NaN stays NaN for the admissibility check.
-      W(b, vars.prim_theta(l), k, j, i) = theta < 0.0 ? 0.0 : theta;
-      W(b, vars.prim_temperature(l), k, j, i) =
-          present ? U(b, vars.bin_internal(l), k, j, i) / (arho * bins.mat[l].cv) : T_gas;
-    }
-  }
-};
 
 // Per cell, from W: mixture packing limit (Yu-Standish), mixture compaction
 // speed (3.29), and each bin's solids pressure (3.13) and friction (3.22).
@@ -122,54 +74,6 @@ struct GranularClosures {
       }
     }
     C(b, vars.closure_compaction_speed(), k, j, i) = c_s;
-  }
-};
-
-// The non-conservative terms of eq. 4.2-4.6 added to dU on interior cells:
-// -alpha_g grad p_g (gas momentum), -p_g div(sum alpha_m u_m) (gas energy),
-// -alpha_l grad p_g (bin momentum), -p_s,l div u_l (PTE; p_s without
-// friction). The face values come from the face kernels (A per direction).
-// CURVILINEAR: the divergences along r are area-weighted (mesh/geometry.hpp);
-// the gradient keeps its planar form, which is exact in every geometry.
-template <bool CURVILINEAR = false>
-struct NonConservativeTerms {
-  FieldView W, C, A0, A1, A2, dU;
-  VariableLayout vars;
-  BlockGeometry geom;
-
-  // Divergence along d of face quantity q.
-  KOKKOS_INLINE_FUNCTION double divergence(const FieldView& A, int q, int d, int b, int k, int j, int i) const {
-    const int di = d == 0, dj = d == 1, dk = d == 2;
-    const double lo = A(b, q, k, j, i), hi = A(b, q, k + dk, j + dj, i + di);
-    if (CURVILINEAR && d == 0) return geom.r_divergence(b, i, lo, hi);
-    return (hi - lo) / geom.dx(b, d);
-  }
-
-  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    double alpha_s = 0;
-    for (int l = 0; l < vars.nbins; ++l) alpha_s += W(b, vars.prim_alpha(l), k, j, i);
-    const double alpha_g = 1.0 - alpha_s;
-    const double p_g = W(b, vars.prim_pressure(), k, j, i);
-    double grad_p[3] = {0, 0, 0}, div_alpha_u = 0;
-    for (int d = 0; d < vars.dim; ++d) {
-      const FieldView& A = d == 0 ? A0 : d == 1 ? A1 : A2;
-      const int di = d == 0, dj = d == 1, dk = d == 2;
-      grad_p[d] = (A(b, vars.face_gas_pressure(), k + dk, j + dj, i + di) - A(b, vars.face_gas_pressure(), k, j, i)) /
-                  geom.dx(b, d);
-      div_alpha_u += divergence(A, vars.face_alpha_velocity(), d, b, k, j, i);
-    }
-    for (int d = 0; d < vars.dim; ++d) dU(b, vars.gas_momentum(d), k, j, i) -= alpha_g * grad_p[d];
-    dU(b, vars.gas_energy(), k, j, i) -= p_g * div_alpha_u;
-    for (int l = 0; l < vars.nbins; ++l) {
-      const double alpha = W(b, vars.prim_alpha(l), k, j, i);
-      double div_u = 0;
-      for (int d = 0; d < vars.dim; ++d) {
-        const FieldView& A = d == 0 ? A0 : d == 1 ? A1 : A2;
-        dU(b, vars.bin_momentum(l, d), k, j, i) -= alpha * grad_p[d];
-        div_u += divergence(A, vars.face_bin_velocity(l), d, b, k, j, i);
-      }
-      dU(b, vars.bin_pte(l), k, j, i) -= C(b, vars.closure_solids_pressure(l), k, j, i) * div_u;
-    }
   }
 };
 

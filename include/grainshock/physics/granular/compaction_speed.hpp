@@ -15,21 +15,25 @@ namespace granular {
 constexpr double kG0MixDenFloor = 1e-12;
 
 // Mixture RDF used only for the compaction speed, eq. 3.35:
-//   1/g0_mix = 1 - (alpha_mix/alpha_max)^{1/3}.
-KOKKOS_INLINE_FUNCTION double g0_mix_compaction(double alpha_mix,
-                                                double alpha_max) {
-  const double x = detail::nonneg(alpha_mix) / alpha_max;
-  return 1.0 / detail::dmax(1.0 - cbrt(x), kG0MixDenFloor);
-}
-
-// alpha_mix * g0'_mix with g0' from eq. 3.32. Written as
+//   1/g0_mix = 1 - (alpha_mix/alpha_max)^{1/3},
+// and alpha_mix * g0'_mix with g0' from eq. 3.32, written as
 //   alpha g0' = g0^2 (alpha/alpha_max)^{1/3} / 3
 // because 3.32's (alpha_max/alpha)^{2/3} is singular at alpha = 0 while the
-// product alpha g0' (all that 3.31 needs) goes to 0.
-KOKKOS_INLINE_FUNCTION double alpha_g0prime_mix(double alpha_mix,
-                                                double alpha_max) {
-  const double g0 = g0_mix_compaction(alpha_mix, alpha_max);
-  return g0 * g0 * cbrt(detail::nonneg(alpha_mix) / alpha_max) / 3.0;
+// product alpha g0' (all that 3.31 needs) goes to 0. Both from one cube
+// root: the compaction speed needs both in every cell.
+struct MixtureCompactionRdf {
+  double g0, alpha_g0prime;
+};
+KOKKOS_INLINE_FUNCTION MixtureCompactionRdf mixture_compaction_rdf(double alpha_mix, double alpha_max) {
+  const double r = cbrt(detail::nonneg(alpha_mix) / alpha_max);
+  const double g0 = 1.0 / detail::dmax(1.0 - r, kG0MixDenFloor);
+  return {g0, g0 * g0 * r / 3.0};
+}
+KOKKOS_INLINE_FUNCTION double g0_mix_compaction(double alpha_mix, double alpha_max) {
+  return mixture_compaction_rdf(alpha_mix, alpha_max).g0;
+}
+KOKKOS_INLINE_FUNCTION double alpha_g0prime_mix(double alpha_mix, double alpha_max) {
+  return mixture_compaction_rdf(alpha_mix, alpha_max).alpha_g0prime;
 }
 
 // Kinetic-collisional part of eq. 3.29, Theta (A + 2/3 A^2 + alpha B), for
@@ -41,10 +45,10 @@ KOKKOS_INLINE_FUNCTION double alpha_g0prime_mix(double alpha_mix,
 KOKKOS_INLINE_FUNCTION double collisional_compaction_speed_sq(
     double alpha_mix, double theta_mix, double e, double alpha_max) {
   const double a = detail::nonneg(alpha_mix);
-  const double g0 = g0_mix_compaction(a, alpha_max);
+  const MixtureCompactionRdf rdf = mixture_compaction_rdf(a, alpha_max);
+  const double g0 = rdf.g0;
   const double A = 1.0 + 2.0 * (1.0 + e) * a * g0;
-  const double aB =
-      2.0 * (1.0 + e) * (a * g0 + a * alpha_g0prime_mix(a, alpha_max));
+  const double aB = 2.0 * (1.0 + e) * (a * g0 + a * rdf.alpha_g0prime);
   return detail::nonneg(theta_mix) * (A + (2.0 / 3.0) * A * A + aB);
 }
 
