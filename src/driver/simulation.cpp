@@ -238,8 +238,11 @@ void Simulation::convert_to_primitives(const CellRange& cells, ExchangeInFlight*
                          config_.granular.bins, config_.species);
     if (in_flight) in_flight->progress();
     with_bin_count(layout_.nbins, [&](auto nb) {
-      Kokkos::parallel_for("granular::closures", cell_policy(cells),
-                           GranularClosures<decltype(nb)::value>{fields_.W, fields_.C, layout_, model_});
+      const GranularClosures<decltype(nb)::value> closures{fields_.W, fields_.C, layout_, model_};
+      if constexpr (decltype(nb)::value > 0)
+        parallel_for_vectorised("granular::closures", cells, closures);
+      else
+        Kokkos::parallel_for("granular::closures", cell_policy(cells), closures);
     });
   } else if (layout_.multigas()) {
     Kokkos::parallel_for("gas::conserved_to_primitive_multigas", cell_policy(cells),

@@ -63,13 +63,18 @@ void compare_closures(int n, unsigned seed) {
   const gs::CellRange r{{0, 0, 0, 0}, {1, 1, 1, cells}};
   Kokkos::parallel_for("runtime count", gs::cell_policy(r), gs::GranularClosures<0>{W, C0, vars, model});
   Kokkos::parallel_for("fixed count", gs::cell_policy(r), gs::GranularClosures<NB>{W, C1, vars, model});
+  // As the solver launches it, through parallel_for_vectorised.
+  gs::FieldView C2("C2", 1, vars.num_closures(), 1, 1, cells);
+  gs::parallel_for_vectorised("fixed count, vectorised", r, gs::GranularClosures<NB>{W, C2, vars, model});
   auto h0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C0);
   auto h1 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C1);
+  auto h2 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C2);
   for (int c = 0; c < vars.num_closures(); ++c)
     for (int i = 0; i < cells; ++i) {
-      const double a = h0(0, c, 0, 0, i), b = h1(0, c, 0, 0, i);
+      const double a = h0(0, c, 0, 0, i), b = h1(0, c, 0, 0, i), v = h2(0, c, 0, 0, i);
       ASSERT_TRUE(std::isfinite(a)) << n << " bins, closure " << c << ", cell " << i;
       EXPECT_NEAR(b, a, 1e-13 * std::fabs(a) + 1e-300) << n << " bins, closure " << c << ", cell " << i;
+      EXPECT_NEAR(v, a, 1e-12 * std::fabs(a) + 1e-300) << n << " bins, vectorised, closure " << c << ", cell " << i;
     }
 }
 

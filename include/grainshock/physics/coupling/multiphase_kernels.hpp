@@ -6,7 +6,9 @@
 #include <Kokkos_Core.hpp>
 #include <cmath>
 
+#include "grainshock/core/unroll.hpp"
 #include "grainshock/mesh/block_grid.hpp"
+#include "grainshock/mesh/cell_policy.hpp"
 #include "grainshock/mesh/geometry.hpp"
 #include "grainshock/numerics/reconstruction.hpp"
 #include "grainshock/physics/coupling/granular_model.hpp"
@@ -39,27 +41,41 @@ struct GranularClosures {
   granular::PackingTable<bin_capacity<NB>> packing =
       packing_table_of<bin_capacity<NB>>(model.bins, model.alpha_max_single);
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
+  // f(l) for every bin: unrolled with NB fixed (so that a row of cells runs
+  // on the vector lanes, parallel_for_vectorised), a plain loop otherwise
+  // (unrolling a loop of run-time count made the closures 3x slower).
+  template <class F>
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_bin(F&& f) const {
+    if constexpr (NB > 0) {
+      GS_UNROLL
+      for (int l = 0; l < NB; ++l) f(l);
+    } else {
+      for (int l = 0; l < vars.nbins; ++l) f(l);
+    }
+  }
+
+  // On row pointers and branch-free, for the vector lanes with NB fixed.
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
+    constexpr int kBins = bin_capacity<NB>;
     const int n = NB > 0 ? NB : vars.nbins;
-    double alpha[granular::kMaxBins], rho[granular::kMaxBins], d[granular::kMaxBins], theta[granular::kMaxBins],
-        e[granular::kMaxBins];
+    double alpha[kBins], rho[kBins], d[kBins], theta[kBins], e[kBins];
     double alpha_t = 0;
-    for (int l = 0; l < n; ++l) {
-      alpha[l] = W(b, vars.prim_alpha(l), k, j, i);
+    for_each_bin([&](const int l) {
+      alpha[l] = row_of(W, b, vars.prim_alpha(l), k, j)[i];
       rho[l] = model.bins.mat[l].density;
       d[l] = model.bins.mat[l].diameter;
-      theta[l] = W(b, vars.prim_theta(l), k, j, i);
+      theta[l] = row_of(W, b, vars.prim_theta(l), k, j)[i];
       e[l] = model.bins.mat[l].restitution;
       alpha_t += alpha[l] > 0.0 ? alpha[l] : 0.0;
-    }
+    });
     const double alpha_max = granular::yu_standish_max_packing(packing, alpha, n);
     const double e_mix = granular::mixture_restitution(alpha, rho, e, n, model.bins.mat[0].restitution);
-    C(b, vars.closure_alpha_max(), k, j, i) = alpha_max;
+    row_of(C, b, vars.closure_alpha_max(), k, j)[i] = alpha_max;
     double c_s = granular::mixture_compaction_speed(alpha, rho, theta, n, e_mix, alpha_max, model.friction);
-    for (int l = 0; l < n; ++l) {
+    for_each_bin([&](const int l) {
       const double p_s = granular::solids_pressure_poly(l, alpha, rho, d, theta, n, e, model.rdf);
-      C(b, vars.closure_solids_pressure(l), k, j, i) = p_s;
-      C(b, vars.closure_friction_pressure(l), k, j, i) =
+      row_of(C, b, vars.closure_solids_pressure(l), k, j)[i] = p_s;
+      row_of(C, b, vars.closure_friction_pressure(l), k, j)[i] =
           granular::friction_pressure(alpha[l], alpha_t, alpha_max, model.friction);
       // With very different sizes one bin's own pressure can be far stiffer
       // than the mixture average of eq. 3.29/3.35 says (an 80:1 size ratio gives
@@ -67,13 +83,12 @@ struct GranularClosures {
       // bin); the shared speed is at least every bin's own adiabatic speed
       // c_l^2 = Theta_l (A_l + 2/3 A_l^2), A_l = p_s,l / (alpha_l rho_l Theta_l).
       const double arho_theta = alpha[l] * rho[l] * theta[l];
-      if (alpha[l] > kAbsentAlpha && arho_theta > 0.0) {
-        const double A = p_s / arho_theta;
-        const double c2 = theta[l] * (A + (2.0 / 3.0) * A * A);
-        if (c2 > c_s * c_s) c_s = sqrt(c2);
-      }
-    }
-    C(b, vars.closure_compaction_speed(), k, j, i) = c_s;
+      const bool own_speed = (alpha[l] > kAbsentAlpha) & (arho_theta > 0.0);
+      const double A = p_s / (own_speed ? arho_theta : 1.0);
+      const double c2 = theta[l] * (A + (2.0 / 3.0) * A * A);
+      c_s = own_speed & (c2 > c_s * c_s) ? sqrt(c2) : c_s;
+    });
+    row_of(C, b, vars.closure_compaction_speed(), k, j)[i] = c_s;
   }
 };
 

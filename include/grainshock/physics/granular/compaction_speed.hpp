@@ -74,11 +74,14 @@ KOKKOS_INLINE_FUNCTION double mixture_compaction_speed_sq(
     arho += a * rho[m];
     arho_theta += a * rho[m] * detail::nonneg(theta[m]);
   }
-  if (!(a_mix > 0.0) || !(arho > 0.0)) return 0.0;
-  const double rho_mix = arho / a_mix;                  // 3.34
-  const double theta_mix = arho_theta / arho;           // 3.36
-  return collisional_compaction_speed_sq(a_mix, theta_mix, e, alpha_max) +
-         friction_compaction_speed_sq(a_mix, rho_mix, alpha_max, fp);
+  // Branch-free (a row of cells runs on the vector lanes): without solids
+  // the averages are formed from harmless values and selected away.
+  const bool solids = (a_mix > 0.0) & (arho > 0.0);
+  const double rho_mix = solids ? arho / a_mix : 1.0;          // 3.34
+  const double theta_mix = solids ? arho_theta / arho : 0.0;   // 3.36
+  const double c2 = collisional_compaction_speed_sq(a_mix, theta_mix, e, alpha_max) +
+                    friction_compaction_speed_sq(a_mix, rho_mix, alpha_max, fp);
+  return solids ? c2 : 0.0;
 }
 
 KOKKOS_INLINE_FUNCTION double mixture_compaction_speed(

@@ -4,6 +4,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include "grainshock/core/unroll.hpp"
 #include "grainshock/physics/granular/bin_arrays.hpp"
 #include "grainshock/physics/granular/pair_restitution.hpp"
 #include "grainshock/physics/granular/radial_distribution.hpp"
@@ -31,7 +32,7 @@ KOKKOS_INLINE_FUNCTION double solids_pressure_mono(double alpha, double rho,
 //   P = 2(1+e) d_lm^3 g0 a_l a_m (rho_l d_l^3 + rho_m d_m^3)/(d_l^3 d_m^3)
 //       * T * mu_l mu_m tau_l tau_m / D1 * (tau_l tau_m / D1)^{3/2}
 //       * (1 - 3 Delta + 6 Delta^2 - 10 Delta^3),   D1 = mu_l^2 tau_l + mu_m^2 tau_m.
-// P -> 0 continuously (like Theta^{5/2}) when either Theta -> 0, so
+// P -> 0 continuously (like Theta^{5/2}) when either Theta -> 0, and
 // T == 0 or tau_l tau_m == 0 returns exactly 0 rather than 0/0.
 //
 // Note (model, not code): |Delta| <= 1 and the cubic is negative for
@@ -46,11 +47,15 @@ KOKKOS_INLINE_FUNCTION double collisional_pressure_pair(
   const double tl = detail::nonneg(theta_l);
   const double tm = detail::nonneg(theta_m);
   const double T = tl + tm;
-  if (al * am == 0.0 || T <= 0.0) return 0.0;
-  const double taul = tl / T;
-  const double taum = tm / T;
+  // Branch-free, so that a row of cells runs on the vector lanes: with
+  // T > 0 every factor below is finite, and a_l a_m = 0 or tau_l tau_m = 0
+  // give exactly 0 through the products; T = 0 is formed from a harmless T
+  // and selected away at the end.
+  const bool has_temperature = T > 0.0;
+  const double T_safe = has_temperature ? T : 1.0;
+  const double taul = tl / T_safe;
+  const double taum = tm / T_safe;
   const double tt = taul * taum;
-  if (tt <= 0.0) return 0.0;
 
   const double vl = rho_l * d_l * d_l * d_l;  // 6 m_l / pi
   const double vm = rho_m * d_m * d_m * d_m;
@@ -71,7 +76,8 @@ KOKKOS_INLINE_FUNCTION double collisional_pressure_pair(
   const double dm3 = d_m * d_m * d_m;
   const double pref = 2.0 * (1.0 + e) * dlm * dlm * dlm * g0_lm * al * am *
                       (vl + vm) / (dl3 * dm3);
-  return pref * T * (mul * mum * tt / D1) * bracket * sqrt(bracket) * poly;
+  const double p = pref * T * (mul * mum * tt / D1) * bracket * sqrt(bracket) * poly;
+  return has_temperature ? p : 0.0;
 }
 
 // Polydisperse solids pressure of bin l, eq. 3.13:
@@ -85,6 +91,7 @@ KOKKOS_INLINE_FUNCTION double solids_pressure_poly(
   const double ag = rdf_gas_fraction(total_solids_fraction(alpha, nbins));
   const double S = sum_alpha_over_d(alpha, d, nbins);
   double p = detail::nonneg(alpha[l]) * rho[l] * detail::nonneg(theta[l]);
+  GS_UNROLL
   for (int m = 0; m < nbins; ++m) {
     const double g0 = radial_distribution(rdf, ag, S, d[l], d[m]);
     p += collisional_pressure_pair(alpha[l], rho[l], d[l], theta[l], alpha[m],
