@@ -41,8 +41,7 @@ struct GranularClosures {
   granular::PackingTable<bin_capacity<NB>> packing =
       packing_table_of<bin_capacity<NB>>(model.bins, model.alpha_max_single);
 
-  // f(l) for every bin: unrolled with NB fixed (so that a row of cells runs
-  // on the vector lanes, parallel_for_vectorised), a plain loop otherwise
+  // f(l) for every bin: unrolled with NB fixed, a plain loop otherwise
   // (unrolling a loop of run-time count made the closures 3x slower).
   template <class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_bin(F&& f) const {
@@ -54,7 +53,9 @@ struct GranularClosures {
     }
   }
 
-  // On row pointers and branch-free, for the vector lanes with NB fixed.
+  // On row pointers and branch-free: 1.6x faster than with early returns.
+  // The rows still run scalar: GCC vectorises no loop that calls libm's
+  // cbrt, and libmvec's vector cbrt rounds differently from it (README).
   KOKKOS_FORCEINLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     constexpr int kBins = bin_capacity<NB>;
     const int n = NB > 0 ? NB : vars.nbins;

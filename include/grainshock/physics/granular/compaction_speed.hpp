@@ -74,8 +74,8 @@ KOKKOS_INLINE_FUNCTION double mixture_compaction_speed_sq(
     arho += a * rho[m];
     arho_theta += a * rho[m] * detail::nonneg(theta[m]);
   }
-  // Branch-free (a row of cells runs on the vector lanes): without solids
-  // the averages are formed from harmless values and selected away.
+  // Branch-free, as the rest of the closures: without solids the averages
+  // are formed from harmless values and selected away.
   const bool solids = (a_mix > 0.0) & (arho > 0.0);
   const double rho_mix = solids ? arho / a_mix : 1.0;          // 3.34
   const double theta_mix = solids ? arho_theta / arho : 0.0;   // 3.36

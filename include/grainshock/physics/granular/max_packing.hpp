@@ -4,7 +4,6 @@
 
 #include <Kokkos_Core.hpp>
 
-#include "grainshock/core/unroll.hpp"
 #include "grainshock/physics/granular/bin_arrays.hpp"
 
 namespace grainshock {
@@ -81,28 +80,18 @@ KOKKOS_INLINE_FUNCTION PackingTable<CAP> make_packing_table(
 template <int CAP>
 KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
     const PackingTable<CAP>& t, const double* alpha, int nbins) {
-  if constexpr (CAP == 1) {
-    // One bin: c_00 = 0, so the general form below is min(1, a_0^max)
-    // exactly; written out, since GCC leaves its one-trip loops in place
-    // and then does not vectorise the closures' rows.
-    return detail::dmin(1.0, t.alpha_max[0]);
-  }
   const int n = nbins < CAP ? nbins : CAP;  // tells the compiler x[] is in bounds
   const double at = total_solids_fraction(alpha, n);
   double x[CAP] = {};  // (zeroed: GCC cannot see that j < n <= CAP is set)
-  GS_UNROLL
   for (int j = 0; j < n; ++j)
     // A quotient, not a product with 1/at: at a denormal trace (2.7e-322 met
     // at the edge of lifted dust) 1/at overflows and 0 * inf gave NaN.
     x[j] = at > 0.0 ? detail::nonneg(alpha[j]) / at : 0.0;
   double result = 1.0;
   bool any = false;
-  // Branch-free and unrolled for a fixed count, so that the closures' rows
-  // run on the vector lanes.
-  GS_UNROLL
+  // Branch-free (selects, no early exit from the cell's arithmetic).
   for (int i = 0; i < n; ++i) {
     double sum = 0.0;
-    GS_UNROLL
     for (int j = 0; j < n; ++j) sum += t.coef[i][j] * x[j];
     const double den = 1.0 - sum;
     const bool usable = den > 1e-12;  // round-off guard, see above

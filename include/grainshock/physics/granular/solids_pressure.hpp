@@ -4,7 +4,6 @@
 
 #include <Kokkos_Core.hpp>
 
-#include "grainshock/core/unroll.hpp"
 #include "grainshock/physics/granular/bin_arrays.hpp"
 #include "grainshock/physics/granular/pair_restitution.hpp"
 #include "grainshock/physics/granular/radial_distribution.hpp"
@@ -47,7 +46,7 @@ KOKKOS_INLINE_FUNCTION double collisional_pressure_pair(
   const double tl = detail::nonneg(theta_l);
   const double tm = detail::nonneg(theta_m);
   const double T = tl + tm;
-  // Branch-free, so that a row of cells runs on the vector lanes: with
+  // Branch-free (measured faster in the closures than the early returns): with
   // T > 0 every factor below is finite, and a_l a_m = 0 or tau_l tau_m = 0
   // give exactly 0 through the products; T = 0 is formed from a harmless T
   // and selected away at the end.
@@ -91,7 +90,6 @@ KOKKOS_INLINE_FUNCTION double solids_pressure_poly(
   const double ag = rdf_gas_fraction(total_solids_fraction(alpha, nbins));
   const double S = sum_alpha_over_d(alpha, d, nbins);
   double p = detail::nonneg(alpha[l]) * rho[l] * detail::nonneg(theta[l]);
-  GS_UNROLL
   for (int m = 0; m < nbins; ++m) {
     const double g0 = radial_distribution(rdf, ag, S, d[l], d[m]);
     p += collisional_pressure_pair(alpha[l], rho[l], d[l], theta[l], alpha[m],
