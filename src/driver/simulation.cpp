@@ -240,7 +240,7 @@ void Simulation::convert_to_primitives(const CellRange& cells, ExchangeInFlight*
     with_bin_count(layout_.nbins, [&](auto nb) {
       const GranularClosures<decltype(nb)::value> closures{fields_.W, fields_.C, layout_, model_};
       if constexpr (decltype(nb)::value > 0)
-        parallel_for_vectorised("granular::closures", cells, closures);
+        parallel_for_vectorised_whole_rows("granular::closures", cells, closures);
       else
         Kokkos::parallel_for("granular::closures", cell_policy(cells), closures);
     });

@@ -63,9 +63,9 @@ void compare_closures(int n, unsigned seed) {
   const gs::CellRange r{{0, 0, 0, 0}, {1, 1, 1, cells}};
   Kokkos::parallel_for("runtime count", gs::cell_policy(r), gs::GranularClosures<0>{W, C0, vars, model});
   Kokkos::parallel_for("fixed count", gs::cell_policy(r), gs::GranularClosures<NB>{W, C1, vars, model});
-  // As the solver launches it, through parallel_for_vectorised.
+  // As the solver launches it, every cell on the vector lanes.
   gs::FieldView C2("C2", 1, vars.num_closures(), 1, 1, cells);
-  gs::parallel_for_vectorised("fixed count, vectorised", r, gs::GranularClosures<NB>{W, C2, vars, model});
+  gs::parallel_for_vectorised_whole_rows("fixed count, vectorised", r, gs::GranularClosures<NB>{W, C2, vars, model});
   auto h0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C0);
   auto h1 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C1);
   auto h2 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C2);
@@ -85,6 +85,75 @@ TEST(BinCount, FixedCountClosuresEqualTheRunTimeCountClosures) {
   compare_closures<2>(2, 5);
   compare_closures<3>(3, 7);
   compare_closures<4>(4, 11);
+}
+
+// The closures call cbrt, which on the vector lanes is libmvec's
+// (core/vector_math.hpp) and rounds differently from libm's: a cell's
+// closures must still not depend on where it sits in the row that is
+// launched (in the vector body, the last partial chunk, or a row of a few
+// cells), or they would change with the block and rank decomposition. Each
+// row j holds one random state in every cell; the closures over the whole
+// row and over shorter ranges of it must all be bit for bit those of its
+// first cell.
+namespace {
+
+template <int NB>
+void expect_closures_independent_of_row_position(unsigned seed) {
+  gs::VariableLayout vars;
+  vars.dim = 2;
+  vars.nbins = NB;
+  gs::GranularModel model;
+  model.bins.n = NB;
+  const double diameters[2] = {5e-6, 40e-6};
+  for (int l = 0; l < NB; ++l) model.bins.mat[l] = {diameters[l], 1500.0 + 400.0 * l, 0.9 - 0.05 * l, 800.0};
+  model.friction.Fr = 0.1;
+  model.friction.alpha_c = 0.5;
+  const int rows = 64, cells = 21;
+  gs::FieldView W("W", 1, vars.num_primitive(), 1, rows, cells);
+  auto h = Kokkos::create_mirror_view(W);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int j = 0; j < rows; ++j) {
+    const double total = 0.64 * unit(rng);
+    double alpha[NB], theta[NB];
+    for (int l = 0; l < NB; ++l) {
+      alpha[l] = total / NB * (0.5 + unit(rng));
+      theta[l] = 50.0 * unit(rng);
+    }
+    for (int i = 0; i < cells; ++i)
+      for (int l = 0; l < NB; ++l) {
+        h(0, vars.prim_alpha(l), 0, j, i) = alpha[l];
+        h(0, vars.prim_theta(l), 0, j, i) = theta[l];
+        h(0, vars.prim_temperature(l), 0, j, i) = 300.0;
+      }
+  }
+  Kokkos::deep_copy(W, h);
+  const auto closures_over = [&](int ilo, int ihi) {
+    gs::FieldView C("C", 1, vars.num_closures(), 1, rows, cells);
+    const gs::CellRange r{{0, 0, 0, ilo}, {1, 1, rows, ihi}};
+    gs::parallel_for_vectorised_whole_rows("closures", r, gs::GranularClosures<NB>{W, C, vars, model});
+    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C);
+  };
+  const auto whole = closures_over(0, cells);
+  // Row ranges [ilo, ihi): the whole row (two full chunks and a partial
+  // one), an offset one, and rows shorter than a chunk.
+  const int ranges[4][2] = {{0, cells}, {3, 16}, {5, 8}, {20, 21}};
+  for (const auto& range : ranges) {
+    const auto part = closures_over(range[0], range[1]);
+    for (int c = 0; c < vars.num_closures(); ++c)
+      for (int j = 0; j < rows; ++j)
+        for (int i = range[0]; i < range[1]; ++i)
+          ASSERT_EQ(part(0, c, 0, j, i), whole(0, c, 0, j, 0))
+              << NB << " bins, closure " << c << ", row " << j << ", cell " << i << " of [" << range[0] << ", "
+              << range[1] << ")";
+  }
+}
+
+}  // namespace
+
+TEST(BinCount, ClosuresOfACellDoNotDependOnWhereItSitsInItsRow) {
+  expect_closures_independent_of_row_position<1>(13);
+  expect_closures_independent_of_row_position<2>(17);
 }
 
 // The rows of OneGasMixtureToPrimitive and NonConservativeTerms with the

@@ -5,6 +5,7 @@
 // which breaks rows apart and costs ~2x); device back ends keep Kokkos'
 // own tiling.
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <string>
 #include <type_traits>
 
@@ -117,6 +118,33 @@ struct VectorisedRows {
   }
 };
 
+// As VectorisedRows, but with no scalar remainder: each row runs in chunks
+// of kLaneChunk cells, each chunk one `omp simd` loop of fixed trip count
+// (a multiple of any vector width, so the vectoriser leaves no scalar
+// iterations), and the lanes of a row's last chunk that fall past its end
+// repeat its last cell. Every cell is then computed by the same vector
+// code wherever it sits in its row, which a functor calling libmvec
+// (core/vector_math.hpp) needs for its results not to depend on the block
+// and rank decomposition. The repeated lanes write the last cell's values
+// once more, so the functor must not read what it writes.
+constexpr int kLaneChunk = 8;
+
+template <class F>
+struct VectorisedWholeRows {
+  F f;
+  int jlo, jhi, ilo, ihi;
+  void operator()(const int b, const int k, const int task) const {
+    const F local = f;
+    const int j_end = jlo + (task + 1) * kRowsPerTask < jhi ? jlo + (task + 1) * kRowsPerTask : jhi;
+    const int last = ihi - 1;
+    for (int j = jlo + task * kRowsPerTask; j < j_end; ++j)
+      for (int i0 = ilo; i0 < ihi; i0 += kLaneChunk) {
+        GS_VECTOR_LOOP
+        for (int l = 0; l < kLaneChunk; ++l) local(b, k, j, std::min(i0 + l, last));
+      }
+  }
+};
+
 inline int row_tasks(const CellRange& r) { return (r.hi[2] - r.lo[2] + kRowsPerTask - 1) / kRowsPerTask; }
 
 // `f` over every cell of `r`: vectorised rows on the host, Kokkos' own
@@ -127,6 +155,46 @@ void parallel_for_vectorised(const std::string& name, const CellRange& r, const 
     using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
     Kokkos::parallel_for(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
                          VectorisedRows<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
+  } else {
+    Kokkos::parallel_for(name, cell_policy(r), f);
+  }
+}
+
+// `f` over every cell of `r`, every cell on a vector lane on the host
+// (VectorisedWholeRows); Kokkos' own tiling on devices.
+template <class F>
+void parallel_for_vectorised_whole_rows(const std::string& name, const CellRange& r, const F& f) {
+  if constexpr (kHostCells) {
+    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
+    Kokkos::parallel_for(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
+                         VectorisedWholeRows<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
+  } else {
+    Kokkos::parallel_for(name, cell_policy(r), f);
+  }
+}
+
+// On the host, f.chunk(b, k, j, i0, ihi) for each chunk [i0, i0 +
+// kLaneChunk) of each row (clipped at ihi), the rows taken as in
+// parallel_for_vectorised; for a functor that puts part of its work on the
+// vector lanes itself and does the rest cell by cell. f per cell on devices.
+template <class F>
+struct RowChunks {
+  F f;
+  int jlo, jhi, ilo, ihi;
+  void operator()(const int b, const int k, const int task) const {
+    const F local = f;
+    const int j_end = jlo + (task + 1) * kRowsPerTask < jhi ? jlo + (task + 1) * kRowsPerTask : jhi;
+    for (int j = jlo + task * kRowsPerTask; j < j_end; ++j)
+      for (int i0 = ilo; i0 < ihi; i0 += kLaneChunk) local.chunk(b, k, j, i0, ihi);
+  }
+};
+
+template <class F>
+void parallel_for_row_chunks(const std::string& name, const CellRange& r, const F& f) {
+  if constexpr (kHostCells) {
+    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
+    Kokkos::parallel_for(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
+                         RowChunks<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
   } else {
     Kokkos::parallel_for(name, cell_policy(r), f);
   }

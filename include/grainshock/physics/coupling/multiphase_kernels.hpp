@@ -54,8 +54,9 @@ struct GranularClosures {
   }
 
   // On row pointers and branch-free: 1.6x faster than with early returns.
-  // The rows still run scalar: GCC vectorises no loop that calls libm's
-  // cbrt, and libmvec's vector cbrt rounds differently from it (README).
+  // The compaction speed's cbrt is libmvec's on the vector lanes
+  // (core/vector_math.hpp), so the solver launches this with
+  // parallel_for_vectorised_whole_rows: no cell in a scalar remainder.
   KOKKOS_FORCEINLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
     constexpr int kBins = bin_capacity<NB>;
     const int n = NB > 0 ? NB : vars.nbins;

@@ -3,6 +3,7 @@
 // dissertation eq. 3.28-3.36.
 
 #include <Kokkos_Core.hpp>
+#include "grainshock/core/vector_math.hpp"
 
 #include "grainshock/physics/granular/bin_arrays.hpp"
 #include "grainshock/physics/granular/friction.hpp"

@@ -1,0 +1,23 @@
+#pragma once
+// glibc's vector math library (libmvec) on the host's vector lanes. GCC
+// vectorises no loop that calls libm's scalar cbrt, pow or expm1; declared
+// SIMD here, a vectorised loop calls libmvec's versions for whole vectors.
+// libmvec rounds differently from libm (both within a few ulp), so a loop
+// that calls them must put every cell on a vector lane (no scalar
+// remainder): parallel_for_vectorised_whole_rows in mesh/cell_policy.hpp.
+// Otherwise a cell's value would depend on where its row starts and ends,
+// and so on the blocks and ranks (mpi.rank_independence).
+// Only GCC on x86-64 with glibc (libm's link script pulls libmvec in);
+// device compilers and every other host compiler see plain libm.
+#include <cmath>
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__) && \
+    !defined(__CUDACC__) && !defined(__HIPCC__) && !defined(GS_NO_HOST_VECTOR_MATH)
+#define GS_HOST_VECTOR_MATH 1
+extern "C" {
+__attribute__((simd("notinbranch"))) double cbrt(double) noexcept;
+__attribute__((simd("notinbranch"))) double pow(double, double) noexcept;
+}
+#else
+#define GS_HOST_VECTOR_MATH 0
+#endif
