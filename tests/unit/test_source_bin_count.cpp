@@ -77,6 +77,17 @@ void run_sources(const gs::FieldView& U, const gs::BlockGrid& g, const gs::Varia
   Kokkos::fence();
 }
 
+// As the solver launches it on the host: the coefficients of 8 cells on the
+// vector lanes (libmvec's pow there), the integration cell by cell.
+template <int NB>
+void run_sources_in_chunks(const gs::FieldView& U, const gs::CellRange& r, const gs::VariableLayout& vars,
+                           const gs::SourceModel& model, double dt, bool pte_first) {
+  const gs::gas::IdealGas eos;
+  gs::parallel_for_row_chunks("test::sources_in_chunks", r,
+                              gs::GranularSources<NB>{U, vars, eos, gs::gas::single_gas(eos), model, dt, pte_first});
+  Kokkos::fence();
+}
+
 struct Options {
   const char* name;
   void (*apply)(gs::SourceModel&);
@@ -102,16 +113,24 @@ void compare_bin_count() {
         gs::SourceModel model = source_model_of(NB);
         opt.apply(model);
         const int ncomp = vars.num_conserved();
-        gs::FieldView fixed = field("U_fixed", g, ncomp), general = field("U_general", g, ncomp);
+        gs::FieldView fixed = field("U_fixed", g, ncomp), general = field("U_general", g, ncomp),
+                      chunked = field("U_chunked", g, ncomp);
         fill_random_cells(general, vars, model, 17u * NB + dim);
         Kokkos::deep_copy(fixed, general);
+        Kokkos::deep_copy(chunked, general);
         const double dt = 2e-7;  // K dt / m from ~1e-3 (400 um, dilute) to ~1e2 (5 um, dense)
         run_sources<NB>(fixed, g, vars, model, dt, pte_first);
         run_sources<0>(general, g, vars, model, dt, pte_first);
+        run_sources_in_chunks<NB>(chunked, gs::interior_range(g), vars, model, dt, pte_first);
+        const std::string what = std::to_string(NB) + " bins, " + std::to_string(dim) + "D, " + opt.name +
+                                 (pte_first ? ", before transport" : ", after transport");
         std::string where;
         const double worst = worst_component_difference(fixed, general, ncomp, gs::interior_range(g), where);
-        EXPECT_LE(worst, 1e-13) << NB << " bins, " << dim << "D, " << opt.name
-                                << (pte_first ? ", before transport" : ", after transport") << ": " << where;
+        EXPECT_LE(worst, 1e-13) << what << ": " << where;
+        // libmvec's pow is within a few ulp of libm's; nothing amplifies that.
+        const double worst_chunked =
+            worst_component_difference(chunked, general, ncomp, gs::interior_range(g), where);
+        EXPECT_LE(worst_chunked, 1e-13) << what << ", in chunks: " << where;
       }
 }
 
@@ -119,6 +138,68 @@ TEST(SourceBinCount, OneBinMatchesRunTimeCount) { compare_bin_count<1>(); }
 TEST(SourceBinCount, TwoBinsMatchRunTimeCount) { compare_bin_count<2>(); }
 TEST(SourceBinCount, ThreeBinsMatchRunTimeCount) { compare_bin_count<3>(); }
 TEST(SourceBinCount, FourBinsMatchRunTimeCount) { compare_bin_count<4>(); }
+
+// The chunks' coefficients come from libmvec's pow: a cell's result must
+// not depend on where it sits in the row range launched (a full chunk, the
+// last partial one, a range shorter than a chunk), or it would change with
+// the blocks and ranks. Each row holds one random state in every cell;
+// every cell of every range must come out bit for bit as the first cell of
+// the whole row. (Measured: libmvec's pow gave libm's value for 3072 random
+// arguments, unlike its cbrt, so this guards the chunking itself more than
+// pow; BinCount.ClosuresOfACellDoNotDependOnWhereItSitsInItsRow is the one
+// that fails with a scalar remainder.)
+template <int NB>
+void expect_sources_independent_of_row_position(bool pte_first) {
+  gs::BlockGrid g;
+  g.dim = 2;
+  g.cells[0] = 21;
+  g.cells[1] = 16;
+  for (int d = 0; d < 2; ++d) g.dx[d] = 1.0 / g.cells[d];
+  gs::VariableLayout vars;
+  vars.dim = 2;
+  vars.nbins = NB;
+  const gs::SourceModel model = source_model_of(NB);
+  const int ncomp = vars.num_conserved();
+  gs::FieldView start = field("U_start", g, ncomp);
+  fill_random_cells(start, vars, model, 29u + NB);
+  {  // every cell of a row as the row's first interior cell
+    auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), start);
+    const int i0 = g.ghosts(0);
+    for (int j = 0; j < g.extent(1); ++j)
+      for (int i = 0; i < g.extent(0); ++i)
+        for (int c = 0; c < ncomp; ++c) u(0, c, 0, j, i) = u(0, c, 0, j, i0);
+    Kokkos::deep_copy(start, u);
+  }
+  const gs::CellRange whole = gs::interior_range(g);
+  gs::FieldView reference = field("U_reference", g, ncomp);
+  Kokkos::deep_copy(reference, start);
+  run_sources_in_chunks<NB>(reference, whole, vars, model, 2e-7, pte_first);
+  auto ref = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), reference);
+  const int lo = whole.lo[3];
+  const int ranges[4][2] = {{lo, lo + 21}, {lo + 3, lo + 16}, {lo + 5, lo + 8}, {lo + 20, lo + 21}};
+  for (const auto& range : ranges) {
+    gs::FieldView U = field("U", g, ncomp);
+    Kokkos::deep_copy(U, start);
+    gs::CellRange r = whole;
+    r.lo[3] = range[0];
+    r.hi[3] = range[1];
+    run_sources_in_chunks<NB>(U, r, vars, model, 2e-7, pte_first);
+    auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), U);
+    for (int j = r.lo[2]; j < r.hi[2]; ++j)
+      for (int i = range[0]; i < range[1]; ++i)
+        for (int c = 0; c < ncomp; ++c)
+          ASSERT_EQ(u(0, c, 0, j, i), ref(0, c, 0, j, lo))
+              << NB << " bins, component " << c << ", row " << j << ", cell " << i << " of [" << range[0] << ", "
+              << range[1] << ")" << (pte_first ? ", before transport" : ", after transport");
+  }
+}
+
+TEST(SourceBinCount, ChunkedSourcesOfACellDoNotDependOnWhereItSitsInItsRow) {
+  for (const bool pte_first : {true, false}) {
+    expect_sources_independent_of_row_position<1>(pte_first);
+    expect_sources_independent_of_row_position<2>(pte_first);
+  }
+}
 
 // The sources change the state: a comparison of two kernels that did
 // nothing would pass too.

@@ -3,6 +3,9 @@
 // integrators see it: gas (alpha_g rho_g, momentum, total energy) and each
 // bin (alpha rho, momentum, pseudo-thermal energy alpha rho E_pte with
 // E_pte = 3/2 Theta, internal energy alpha rho e with e = Cv T).
+#include <Kokkos_Core.hpp>
+
+#include "grainshock/core/unroll.hpp"
 #include "grainshock/physics/granular/bin_arrays.hpp"
 
 namespace grainshock {
@@ -20,6 +23,20 @@ struct BinCell {
 // count in `nbins` (the generic fallback, and what tests and diagnostics use).
 template <int NB>
 constexpr int bin_capacity = NB > 0 ? NB : granular::kMaxBins;
+
+// f(l) for the bins 0..n-1: unrolled when NB fixes the count (so a cell's
+// per-bin arrays become registers, and a loop over cells can take the
+// vector lanes), a plain loop over the run-time count n otherwise
+// (unrolling that made the closures 3x slower).
+template <int NB, class F>
+KOKKOS_FORCEINLINE_FUNCTION void for_each_bin_of(int n, F&& f) {
+  if constexpr (NB > 0) {
+    GS_UNROLL
+    for (int l = 0; l < NB; ++l) f(l);
+  } else {
+    for (int l = 0; l < n; ++l) f(l);
+  }
+}
 
 template <int NB>
 struct MixtureCellOf {

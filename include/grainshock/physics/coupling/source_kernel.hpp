@@ -6,6 +6,10 @@
 // count; the solver dispatches with with_bin_count), which sizes the cell,
 // the frozen state and the drag system to the run's bins.
 #include <Kokkos_Core.hpp>
+#include <algorithm>
+
+#include "grainshock/core/unroll.hpp"
+#include "grainshock/mesh/cell_policy.hpp"
 
 #include "grainshock/physics/coupling/cell_state.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
@@ -44,8 +48,123 @@ struct GranularSources {
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    const int nbins = bin_count();
     MixtureCellOf<NB> c;
+    load_cell(b, k, j, i, c);
+    gas::IdealGas cell_gas = eos;
+    coupling::GasTransport transport = model.transport;
+    double pr13 = prandtl_cbrt;
+    if (vars.multigas()) {
+      cell_gas_of_mixture(c, b, k, j, i, cell_gas, transport);
+      pr13 = coupling::gas_prandtl_cbrt(transport, cell_gas);
+    }
+    coupling::integrate_sources_half(c, model.bins.mat, cell_gas, transport, model.switches, vars.dim, dt,
+                                     pte_first, pr13);
+    store_cell(b, k, j, i, c);
+  }
+
+  // The host's rows (parallel_for_row_chunks), NB fixed and one gas: the
+  // coefficients of the first sub-step (K_gm and h_m, with their pow) of
+  // kLaneChunk cells on the vector lanes, every cell of the chunk on a lane
+  // (as in VectorisedWholeRows: libmvec's pow must not meet libm's in one
+  // run), then the integration cell by cell.
+  void chunk(const int b, const int k, const int j, const int i0, const int ihi) const {
+    bool materials = true;  // as a deck's: what the lanes take for granted
+    for (int l = 0; l < NB; ++l)
+      materials = materials && model.bins.mat[l].density > 0.0 && model.bins.mat[l].diameter > 0.0;
+    if (!materials) {
+      for (int i = i0; i < std::min(i0 + kLaneChunk, ihi); ++i) (*this)(b, k, j, i);
+    } else if (vars.dim == 1) {
+      chunk_of_dim<1>(b, k, j, i0, ihi);
+    } else if (vars.dim == 2) {
+      chunk_of_dim<2>(b, k, j, i0, ihi);
+    } else {
+      chunk_of_dim<3>(b, k, j, i0, ihi);
+    }
+  }
+
+  template <int DIM>
+  void chunk_of_dim(const int b, const int k, const int j, const int i0, const int ihi) const {
+    static_assert(NB > 0, "the chunks are for a fixed bin count");
+    const int last = ihi - 1;
+    const auto row = [&](int var) { return &U(b, var, k, j, 0); };
+    const double* gas_mass = row(vars.gas_density());
+    const double *gas_momentum[DIM], *bin_mass[NB], *bin_momentum[NB][DIM];
+    for (int d = 0; d < DIM; ++d) {
+      gas_momentum[d] = row(vars.gas_momentum(d));
+      for (int l = 0; l < NB; ++l) bin_momentum[l][d] = row(vars.bin_momentum(l, d));
+    }
+    for (int l = 0; l < NB; ++l) bin_mass[l] = row(vars.bin_density(l));
+    // A local copy: the lanes' stores then cannot alias it, so its loads
+    // and tests leave the loop.
+    BinMaterial mat[NB];
+    for (int l = 0; l < NB; ++l) mat[l] = model.bins.mat[l];
+    double K_gm[NB][kLaneChunk], h[NB][kLaneChunk], voidage[kLaneChunk];
+    const int n = std::min(kLaneChunk, ihi - i0);
+    // A chunk of gas alone (a tube's driver section) takes no pow: its K and
+    // h are 0 and its voidage factor goes unused, as on the lanes.
+    bool bins_present = false;
+    for (int lane = 0; lane < n; ++lane)
+      for (int l = 0; l < NB; ++l)
+        bins_present = bins_present || bin_mass[l][i0 + lane] > coupling::kBinPresenceFloor * mat[l].density;
+    if (!bins_present) {
+      for (int lane = 0; lane < kLaneChunk; ++lane) {
+        voidage[lane] = 1.0;
+        for (int l = 0; l < NB; ++l) K_gm[l][lane] = h[l][lane] = 0.0;
+      }
+    } else {
+      lane_coefficients<DIM>(gas_mass, gas_momentum, bin_mass, bin_momentum, mat, i0, last, K_gm, h, voidage);
+    }
+    for (int lane = 0; lane < n; ++lane) {
+      const int i = i0 + lane;
+      MixtureCellOf<NB> c;
+      load_cell(b, k, j, i, c);
+      coupling::SourceCoefficientsOf<NB> coef;
+      coupling::freeze_state_but_voidage(c, model.bins.mat, vars.dim, coef.f);
+      coef.f.voidage_factor = voidage[lane];
+      for (int l = 0; l < NB; ++l) {
+        coef.K_gm[l] = K_gm[l][lane];
+        coef.h[l] = h[l][lane];
+      }
+      coupling::sources_half_update(c, coef, model.bins.mat, eos, model.transport, model.switches, dt, pte_first);
+      store_cell(b, k, j, i, c);
+    }
+  }
+
+  // K_gm, h_m and the voidage factor of the cells i0 .. i0 + kLaneChunk - 1
+  // (those past `last` repeat it), one cell per vector lane.
+  template <int DIM>
+  void lane_coefficients(const double* gas_mass, const double* const (&gas_momentum)[DIM],
+                         const double* const (&bin_mass)[NB], const double* const (&bin_momentum)[NB][DIM],
+                         const BinMaterial (&mat)[NB], const int i0, const int last, double (&K_gm)[NB][kLaneChunk],
+                         double (&h)[NB][kLaneChunk], double (&voidage)[kLaneChunk]) const {
+    const coupling::GasTransport transport = model.transport;
+    const coupling::SourceSwitches switches = model.switches;
+    const double pr13 = prandtl_cbrt;
+    GS_VECTOR_LOOP
+    for (int lane = 0; lane < kLaneChunk; ++lane) {
+      const int i = i0 + lane < last ? i0 + lane : last;
+      double m_g = gas_mass[i], p_g[DIM], m[NB], p[NB][DIM];
+      GS_UNROLL
+      for (int d = 0; d < DIM; ++d) p_g[d] = gas_momentum[d][i];
+      GS_UNROLL
+      for (int l = 0; l < NB; ++l) {
+        m[l] = bin_mass[l][i];
+        GS_UNROLL
+        for (int d = 0; d < DIM; ++d) p[l][d] = bin_momentum[l][d][i];
+      }
+      double K[NB], hl[NB];
+      coupling::gas_bin_coefficients_of_masses<NB, DIM>(m_g, p_g, m, p, mat, transport, switches, pr13, K, hl,
+                                                        voidage[lane]);
+      GS_UNROLL
+      for (int l = 0; l < NB; ++l) {
+        K_gm[l][lane] = K[l];
+        h[l][lane] = hl[l];
+      }
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION void load_cell(const int b, const int k, const int j, const int i, MixtureCellOf<NB>& c) const {
+    const int nbins = bin_count();
     c.nbins = nbins;
     c.gas.alpha_rho = U(b, vars.gas_density(), k, j, i);
     for (int d = 0; d < vars.dim; ++d) c.gas.momentum[d] = U(b, vars.gas_momentum(d), k, j, i);
@@ -57,18 +176,13 @@ struct GranularSources {
       bin.pte = U(b, vars.bin_pte(l), k, j, i);
       bin.internal = U(b, vars.bin_internal(l), k, j, i);
     }
-    gas::IdealGas cell_gas = eos;
-    coupling::GasTransport transport = model.transport;
-    double pr13 = prandtl_cbrt;
-    if (vars.multigas()) {
-      cell_gas_of_mixture(c, b, k, j, i, cell_gas, transport);
-      pr13 = coupling::gas_prandtl_cbrt(transport, cell_gas);
-    }
-    coupling::integrate_sources_half(c, model.bins.mat, cell_gas, transport, model.switches, vars.dim, dt,
-                                     pte_first, pr13);
+  }
+
+  KOKKOS_INLINE_FUNCTION void store_cell(const int b, const int k, const int j, const int i,
+                                         const MixtureCellOf<NB>& c) const {
     for (int d = 0; d < vars.dim; ++d) U(b, vars.gas_momentum(d), k, j, i) = c.gas.momentum[d];
     U(b, vars.gas_energy(), k, j, i) = c.gas.energy;
-    for (int l = 0; l < nbins; ++l) {
+    for (int l = 0; l < bin_count(); ++l) {
       const BinCell& bin = c.bin[l];
       for (int d = 0; d < vars.dim; ++d) U(b, vars.bin_momentum(l, d), k, j, i) = bin.momentum[d];
       U(b, vars.bin_pte(l), k, j, i) = bin.pte;

@@ -99,12 +99,11 @@ KOKKOS_INLINE_FUNCTION double gas_cp(const GasTransport& tr,
   return tr.cp > 0.0 ? tr.cp : eos.gamma * eos.R / (eos.gamma - 1.0);
 }
 
-KOKKOS_INLINE_FUNCTION bool bin_present(const BinCell& b,
+KOKKOS_FORCEINLINE_FUNCTION bool bin_present(const BinCell& b,
                                         const BinMaterial& m) {
-  return m.density > 0.0 && m.diameter > 0.0 &&
-         b.alpha_rho > kBinPresenceFloor * m.density;
+  return (m.density > 0.0) & (m.diameter > 0.0) & (b.alpha_rho > kBinPresenceFloor * m.density);
 }
-KOKKOS_INLINE_FUNCTION bool gas_present(const GasCell& g) {
+KOKKOS_FORCEINLINE_FUNCTION bool gas_present(const GasCell& g) {
   return g.alpha_rho > kGasMassFloor;
 }
 
@@ -172,35 +171,51 @@ struct FrozenStateOf {
 };
 using FrozenState = FrozenStateOf<0>;
 
+// The velocities of the frozen state (zero beyond dim, and for an absent
+// bin or gas): all that S_qD changes of it.
 template <int NB>
-KOKKOS_INLINE_FUNCTION void freeze_state(const MixtureCellOf<NB>& c,
-                                         const BinMaterial* mat, int dim,
-                                         FrozenStateOf<NB>& f) {
+KOKKOS_FORCEINLINE_FUNCTION void freeze_velocities(const MixtureCellOf<NB>& c, FrozenStateOf<NB>& f) {
+  for_each_bin_of<NB>(f.count(), [&](const int l) {
+    GS_UNROLL
+    for (int k = 0; k < 3; ++k)
+      f.v[l][k] = (f.present[l] & (k < f.dim)) ? c.bin[l].momentum[k] / c.bin[l].alpha_rho : 0.0;
+  });
+  GS_UNROLL
+  for (int k = 0; k < 3; ++k) f.v_g[k] = (f.gas & (k < f.dim)) ? c.gas.momentum[k] / f.m_g : 0.0;
+}
+
+// All of the frozen state but Gidaspow's voidage factor (a pow), for a
+// caller that has it already.
+template <int NB>
+KOKKOS_FORCEINLINE_FUNCTION void freeze_state_but_voidage(const MixtureCellOf<NB>& c, const BinMaterial* mat,
+                                                          int dim, FrozenStateOf<NB>& f) {
   f.nbins = cell_bin_count(c);
   f.dim = clamp_dim(dim);
-  double alpha_t = 0.0;
-  f.sum_a_over_d = 0.0;
-  for (int l = 0; l < f.count(); ++l) {
+  double alpha_t = 0.0, sum_a_over_d = 0.0;
+  for_each_bin_of<NB>(f.count(), [&](const int l) {
     const double rho = mat[l].density;
-    const double a =
-        rho > 0.0 ? granular::detail::nonneg(c.bin[l].alpha_rho / rho) : 0.0;
+    const double a_rho = granular::detail::nonneg(c.bin[l].alpha_rho / rho);
+    const double a = rho > 0.0 ? a_rho : 0.0;
     f.alpha[l] = a;
     f.d[l] = mat[l].diameter;
     alpha_t += a;
-    if (f.d[l] > 0.0) f.sum_a_over_d += a / f.d[l];
+    const double a_over_d = a / f.d[l];
+    sum_a_over_d += f.d[l] > 0.0 ? a_over_d : 0.0;
     f.present[l] = bin_present(c.bin[l], mat[l]);
-    for (int k = 0; k < 3; ++k)
-      f.v[l][k] = (f.present[l] && k < f.dim)
-                      ? c.bin[l].momentum[k] / c.bin[l].alpha_rho
-                      : 0.0;
-  }
+  });
+  f.sum_a_over_d = sum_a_over_d;
   f.alpha_g = granular::rdf_gas_fraction(alpha_t);
-  f.voidage_factor = granular::gidaspow_voidage_factor(f.alpha_g);
   f.gas = gas_present(c.gas);
   f.m_g = c.gas.alpha_rho;
   f.rho_g = f.gas ? f.m_g / f.alpha_g : 0.0;
-  for (int k = 0; k < 3; ++k)
-    f.v_g[k] = (f.gas && k < f.dim) ? c.gas.momentum[k] / f.m_g : 0.0;
+  freeze_velocities(c, f);
+}
+
+template <int NB>
+KOKKOS_FORCEINLINE_FUNCTION void freeze_state(const MixtureCellOf<NB>& c, const BinMaterial* mat, int dim,
+                                              FrozenStateOf<NB>& f) {
+  freeze_state_but_voidage(c, mat, dim, f);
+  f.voidage_factor = granular::gidaspow_voidage_factor(f.alpha_g);
 }
 
 KOKKOS_INLINE_FUNCTION double slip_speed(const double* a, const double* b,
@@ -209,17 +224,28 @@ KOKKOS_INLINE_FUNCTION double slip_speed(const double* a, const double* b,
   for (int k = 0; k < dim; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
   return sqrt(s);
 }
+// Over all three components (those beyond dim are 0 in a frozen state, so
+// this is the sum over dim), on arrays: a loop over cells can then keep the
+// frozen state in registers.
+KOKKOS_FORCEINLINE_FUNCTION double slip_speed(const double (&a)[3], const double (&b)[3]) {
+  double s = 0.0;
+  GS_UNROLL
+  for (int k = 0; k < 3; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+  return sqrt(s);
+}
 
 // Frozen coefficients. The bins must be present and (for the gas ones) the
 // gas too; the closures are those of include/grainshock/physics/granular.
+// The gas-bin slips are summed over all three components (slip_speed on
+// arrays).
 // Gidaspow K_gm (3.39-3.42, corrected Cd switch).
 template <int NB>
-KOKKOS_INLINE_FUNCTION double gas_bin_drag_coefficient(
+KOKKOS_FORCEINLINE_FUNCTION double gas_bin_drag_coefficient(
     const FrozenStateOf<NB>& f, const BinMaterial* mat, const GasTransport& tr,
     int l) {
   return granular::gidaspow_exchange_coefficient(
       f.alpha_g, f.voidage_factor, f.alpha[l], f.rho_g, tr.viscosity, mat[l].diameter,
-      slip_speed(f.v_g, f.v[l], f.dim));
+      slip_speed(f.v_g, f.v[l]));
 }
 // Syamlal K_lm (5.3, with the leading factor 3 that 3.46 lacks); C_fr = 0, no
 // Gera term; e_lm from granular/pair_restitution.hpp.
@@ -237,11 +263,11 @@ KOKKOS_INLINE_FUNCTION double bin_bin_drag_coefficient(
 // Gunn h_m (3.50-3.53), Re of 3.53 with the gas material density,
 // pr13 = gas_prandtl_cbrt(tr, eos).
 template <int NB>
-KOKKOS_INLINE_FUNCTION double gas_bin_heat_coefficient(
+KOKKOS_FORCEINLINE_FUNCTION double gas_bin_heat_coefficient(
     const FrozenStateOf<NB>& f, const BinMaterial* mat, const GasTransport& tr,
     double pr13, int l) {
   const double re = granular::particle_reynolds(
-      f.rho_g, slip_speed(f.v_g, f.v[l], f.dim), mat[l].diameter,
+      f.rho_g, slip_speed(f.v_g, f.v[l]), mat[l].diameter,
       tr.viscosity);
   return granular::gunn_heat_transfer_coefficient_of_pr13(
       f.alpha_g, f.alpha[l], tr.conductivity, mat[l].diameter, re, pr13);
@@ -252,6 +278,102 @@ KOKKOS_INLINE_FUNCTION double gas_bin_heat_coefficient(
   return gas_bin_heat_coefficient(f, mat, tr, gas_prandtl_cbrt(tr, eos), l);
 }
 
+// The frozen state of a sub-step and the gas-bin coefficients taken from it:
+// Gidaspow K_gm and Gunn h_m of every present bin (0 for an absent bin, or
+// without gas; h also 0 with heat transfer off). S_Theta changes no mass or
+// momentum, so an S_qD after it uses these very coefficients; an S_Theta
+// after S_qD needs only the new velocities and K_gm (refresh_after_drag).
+template <int NB>
+struct SourceCoefficientsOf {
+  FrozenStateOf<NB> f;
+  double K_gm[bin_capacity<NB>];
+  double h[bin_capacity<NB>];
+};
+
+template <int NB>
+KOKKOS_FORCEINLINE_FUNCTION double frozen_gas_bin_drag(const FrozenStateOf<NB>& f, const BinMaterial* mat,
+                                                  const GasTransport& tr, int l) {
+  const double K = gas_bin_drag_coefficient(f, mat, tr, l);
+  return (f.gas & f.present[l]) ? K : 0.0;
+}
+
+struct GasBinCoefficients {
+  double K_gm, h;
+};
+template <int NB>
+KOKKOS_FORCEINLINE_FUNCTION GasBinCoefficients gas_bin_coefficients(const FrozenStateOf<NB>& f, const BinMaterial* mat,
+                                                               const GasTransport& tr, const SourceSwitches& sw,
+                                                               double pr13, int l) {
+  const double h = gas_bin_heat_coefficient(f, mat, tr, pr13, l);
+  return {frozen_gas_bin_drag(f, mat, tr, l), (sw.heat_transfer & f.gas & f.present[l]) ? h : 0.0};
+}
+
+template <int NB>
+KOKKOS_INLINE_FUNCTION void gas_bin_coefficients(const MixtureCellOf<NB>& c, const BinMaterial* mat,
+                                                 const GasTransport& tr, const SourceSwitches& sw, int dim,
+                                                 double pr13, SourceCoefficientsOf<NB>& k) {
+  freeze_state(c, mat, dim, k.f);
+  for (int l = 0; l < k.f.count(); ++l) {
+    const GasBinCoefficients gb = gas_bin_coefficients(k.f, mat, tr, sw, pr13, l);
+    k.K_gm[l] = gb.K_gm;
+    k.h[l] = gb.h;
+  }
+}
+
+// gas_bin_coefficients of the state freeze_state would take, from a cell's
+// masses m and momenta p alone and in scalars: what the host's source rows
+// put on the vector lanes, where GCC keeps no frozen-state struct in
+// registers. The same arithmetic in the same order (SourceBinCount tests
+// the two against each other). Every bin's density and diameter must be
+// positive (a deck's are), which spares the lanes those tests.
+template <int NB, int DIM>
+KOKKOS_FORCEINLINE_FUNCTION void gas_bin_coefficients_of_masses(double m_g, const double (&p_g)[DIM],
+                                                                const double (&m)[NB], const double (&p)[NB][DIM],
+                                                                const BinMaterial* mat, const GasTransport& tr,
+                                                                const SourceSwitches& sw, double pr13,
+                                                                double (&K_gm)[NB], double (&h)[NB],
+                                                                double& voidage_factor) {
+  double alpha[NB], alpha_t = 0.0;
+  bool present[NB];
+  GS_UNROLL
+  for (int l = 0; l < NB; ++l) {
+    const double rho = mat[l].density;
+    alpha[l] = granular::detail::nonneg(m[l] / rho);
+    alpha_t += alpha[l];
+    present[l] = m[l] > kBinPresenceFloor * rho;
+  }
+  const double alpha_g = granular::rdf_gas_fraction(alpha_t);
+  voidage_factor = granular::gidaspow_voidage_factor(alpha_g);
+  const bool gas = m_g > kGasMassFloor;
+  const double rho_g = gas ? m_g / alpha_g : 0.0;
+  double v_g[3] = {0.0, 0.0, 0.0};
+  GS_UNROLL
+  for (int k = 0; k < DIM; ++k) v_g[k] = gas ? p_g[k] / m_g : 0.0;
+  GS_UNROLL
+  for (int l = 0; l < NB; ++l) {
+    double v[3] = {0.0, 0.0, 0.0};
+    GS_UNROLL
+    for (int k = 0; k < DIM; ++k) v[k] = present[l] ? p[l][k] / m[l] : 0.0;
+    const double slip = slip_speed(v_g, v);
+    const double K = granular::gidaspow_exchange_coefficient(alpha_g, voidage_factor, alpha[l], rho_g, tr.viscosity,
+                                                             mat[l].diameter, slip);
+    K_gm[l] = (gas & present[l]) ? K : 0.0;
+    const double re = granular::particle_reynolds(rho_g, slip, mat[l].diameter, tr.viscosity);
+    const double hl = granular::gunn_heat_transfer_coefficient_of_pr13(alpha_g, alpha[l], tr.conductivity,
+                                                                       mat[l].diameter, re, pr13);
+    h[l] = (sw.heat_transfer & gas & present[l]) ? hl : 0.0;
+  }
+}
+
+// After S_qD: the new velocities and the K_gm they give (masses, and so
+// everything else of the frozen state, are unchanged).
+template <int NB>
+KOKKOS_INLINE_FUNCTION void refresh_after_drag(const MixtureCellOf<NB>& c, const BinMaterial* mat,
+                                               const GasTransport& tr, SourceCoefficientsOf<NB>& k) {
+  freeze_velocities(c, k.f);
+  for (int l = 0; l < k.f.count(); ++l) k.K_gm[l] = frozen_gas_bin_drag(k.f, mat, tr, l);
+}
+
 // ------------------------------------------------------------- S_qD parts --
 
 // Drag, gas-bin (4.33-4.34) and bin-bin (4.35-4.36), with the gas-energy
@@ -260,10 +382,8 @@ KOKKOS_INLINE_FUNCTION double gas_bin_heat_coefficient(
 // gas total energy.
 template <int NB>
 KOKKOS_INLINE_FUNCTION double drag_update(MixtureCellOf<NB>& c, const FrozenStateOf<NB>& f,
-                                          const BinMaterial* mat,
-                                          const GasTransport& tr,
-                                          const SourceSwitches& sw,
-                                          double dt) {
+                                          const double* K_gm, const BinMaterial* mat,
+                                          const SourceSwitches& sw, double dt) {
   const bool gas_in = sw.drag && f.gas;
   const bool bins_in = sw.bin_drag;
   if (!gas_in && !bins_in) return 0.0;
@@ -295,7 +415,7 @@ KOKKOS_INLINE_FUNCTION double drag_update(MixtureCellOf<NB>& c, const FrozenStat
     for (int j = i + 1; j < n; ++j) {
       double K = 0.0;
       if (bin_of[i] < 0)
-        K = gas_bin_drag_coefficient(f, mat, tr, bin_of[j]);
+        K = K_gm[bin_of[j]];
       else if (bins_in)
         K = bin_bin_drag_coefficient(f, mat, sw, bin_of[i], bin_of[j]);
       const double wij = exchange_weight(K, dt);
@@ -367,6 +487,15 @@ KOKKOS_INLINE_FUNCTION void heat_transfer_update(MixtureCellOf<NB>& c,
 // All K and h are evaluated from the incoming state. (Gravity is in the
 // hyperbolic right-hand side: coupling/gravity_force.hpp.)
 // pr13 = gas_prandtl_cbrt(tr, eos), which the caller may take once per run.
+// With the coefficients k of the incoming state.
+template <int NB>
+KOKKOS_INLINE_FUNCTION void drag_heat_update(MixtureCellOf<NB>& c, const SourceCoefficientsOf<NB>& k,
+                                             const BinMaterial* mat, const IdealGas& eos, const SourceSwitches& sw,
+                                             double dt) {
+  if (!(dt > 0.0)) return;
+  drag_update(c, k.f, k.K_gm, mat, sw, dt);
+  if (sw.heat_transfer && k.f.gas) heat_transfer_update(c, k.f, mat, eos, k.h, dt);
+}
 template <int NB>
 KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCellOf<NB>& c,
                                                 const BinMaterial* mat,
@@ -376,15 +505,9 @@ KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCellOf<NB>& c,
                                                 int dim, double dt,
                                                 double pr13) {
   if (!(dt > 0.0)) return;
-  FrozenStateOf<NB> f;
-  freeze_state(c, mat, dim, f);
-  double h[bin_capacity<NB>];
-  const bool heat = sw.heat_transfer && f.gas;
-  for (int l = 0; l < f.count(); ++l)
-    h[l] = (heat && f.present[l]) ? gas_bin_heat_coefficient(f, mat, tr, pr13, l)
-                                  : 0.0;
-  drag_update(c, f, mat, tr, sw, dt);
-  if (heat) heat_transfer_update(c, f, mat, eos, h, dt);
+  SourceCoefficientsOf<NB> k;
+  gas_bin_coefficients(c, mat, tr, sw, dim, pr13, k);
+  drag_heat_update(c, k, mat, eos, sw, dt);
 }
 template <int NB>
 KOKKOS_INLINE_FUNCTION void integrate_drag_heat(MixtureCellOf<NB>& c,
@@ -429,25 +552,21 @@ KOKKOS_INLINE_FUNCTION void zero_granular_temperature(MixtureCellOf<NB>& c) {
 // A negative PTE on entry (truncation error of the transport step) is
 // treated as Theta0 = 0 and the deficit is taken from the bin's internal
 // energy, so the total stays exact. Without gas only the collisional step acts.
+// With the frozen state and K_gm of k (the incoming state's).
 template <int NB>
-KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
-                                          const BinMaterial* mat,
-                                          const IdealGas& eos,
-                                          const GasTransport& tr,
-                                          const SourceSwitches& sw, int dim,
-                                          double dt, double drag_dt_for_slip) {
-  (void)eos;
+KOKKOS_INLINE_FUNCTION void pte_update(MixtureCellOf<NB>& c, const SourceCoefficientsOf<NB>& k,
+                                       const BinMaterial* mat, const GasTransport& tr, const SourceSwitches& sw,
+                                       double dt, double drag_dt_for_slip) {
   if (!sw.pte) {
     zero_granular_temperature(c);
     return;
   }
   if (!(dt > 0.0)) return;
-  FrozenStateOf<NB> f;
-  freeze_state(c, mat, dim, f);
+  const FrozenStateOf<NB>& f = k.f;
   const double dt_drag =
       (sw.drag && drag_dt_for_slip > 0.0) ? drag_dt_for_slip : 0.0;
   constexpr int M = bin_capacity<NB>;
-  double pte1[M], pte2[M], g0_own[M], e_visc_sum = 0.0, e_slip_sum = 0.0;
+  double pte1[M] = {}, pte2[M] = {}, g0_own[M] = {}, e_visc_sum = 0.0, e_slip_sum = 0.0;
   for (int l = 0; l < f.count(); ++l) {
     if (!f.present[l]) continue;
     BinCell& b = c.bin[l];
@@ -459,9 +578,9 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
     const double pte0 = b.pte;
     g0_own[l] = granular::radial_distribution(sw.rdf, f.alpha_g, f.sum_a_over_d, mat[l].diameter,
                                               mat[l].diameter);
-    double K = 0.0, xi = 0.0;
+    const double K = k.K_gm[l];
+    double xi = 0.0;
     if (f.gas) {
-      K = gas_bin_drag_coefficient(f, mat, tr, l);
       const double g0 = g0_own[l];
       const double slip = slip_speed(f.v_g, f.v[l], f.dim);
       xi = granular::pte_slip_coefficient(f.alpha[l], tr.viscosity, slip, g0,
@@ -510,6 +629,14 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
   }
   c.gas.energy += dE_gas;
 }
+template <int NB>
+KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c, const BinMaterial* mat, const IdealGas& eos,
+                                          const GasTransport& tr, const SourceSwitches& sw, int dim, double dt,
+                                          double drag_dt_for_slip) {
+  SourceCoefficientsOf<NB> k;
+  if (sw.pte && dt > 0.0) gas_bin_coefficients(c, mat, tr, sw, dim, gas_prandtl_cbrt(tr, eos), k);
+  pte_update(c, k, mat, tr, sw, dt, drag_dt_for_slip);
+}
 
 // One half of the solver's symmetric Strang split (S_Theta S_qD | H |
 // S_qD S_Theta, each half over dt): before transport S_Theta sees the slip
@@ -518,17 +645,32 @@ KOKKOS_INLINE_FUNCTION void integrate_pte(MixtureCellOf<NB>& c,
 // as it is. (Eq. 4.29 as printed, S_qD S_Theta S_qD S_Theta, is two Lie steps
 // and first order in the splitting.)
 // pr13 = gas_prandtl_cbrt(tr, eos).
+// With the coefficients k of the incoming state (gas_bin_coefficients),
+// which S_Theta and S_qD share before transport.
+template <int NB>
+KOKKOS_INLINE_FUNCTION void sources_half_update(MixtureCellOf<NB>& c, SourceCoefficientsOf<NB>& k,
+                                                const BinMaterial* mat, const IdealGas& eos, const GasTransport& tr,
+                                                const SourceSwitches& sw, double dt, bool before_transport) {
+  if (!(dt > 0.0)) {
+    if (!sw.pte) zero_granular_temperature(c);
+    return;
+  }
+  if (before_transport) {
+    pte_update(c, k, mat, tr, sw, dt, dt);
+    drag_heat_update(c, k, mat, eos, sw, dt);
+  } else {
+    drag_heat_update(c, k, mat, eos, sw, dt);
+    if (sw.pte) refresh_after_drag(c, mat, tr, k);
+    pte_update(c, k, mat, tr, sw, dt, 0.0);
+  }
+}
 template <int NB>
 KOKKOS_INLINE_FUNCTION void integrate_sources_half(MixtureCellOf<NB>& c, const BinMaterial* mat, const IdealGas& eos,
                                                    const GasTransport& tr, const SourceSwitches& sw, int dim,
                                                    double dt, bool before_transport, double pr13) {
-  if (before_transport) {
-    integrate_pte(c, mat, eos, tr, sw, dim, dt, dt);
-    integrate_drag_heat(c, mat, eos, tr, sw, dim, dt, pr13);
-  } else {
-    integrate_drag_heat(c, mat, eos, tr, sw, dim, dt, pr13);
-    integrate_pte(c, mat, eos, tr, sw, dim, dt, 0.0);
-  }
+  SourceCoefficientsOf<NB> k;
+  gas_bin_coefficients(c, mat, tr, sw, dim, pr13, k);
+  sources_half_update(c, k, mat, eos, tr, sw, dt, before_transport);
 }
 template <int NB>
 KOKKOS_INLINE_FUNCTION void integrate_sources_half(MixtureCellOf<NB>& c, const BinMaterial* mat, const IdealGas& eos,

@@ -5,6 +5,8 @@
 
 #include <Kokkos_Core.hpp>
 
+#include "grainshock/core/vector_math.hpp"
+
 #include "grainshock/physics/granular/bin_arrays.hpp"
 
 namespace grainshock {
@@ -18,7 +20,7 @@ constexpr double kCdReSwitch = 1000.0;
 constexpr double kReFloor = 1e-30;
 
 // Particle Reynolds number, eq. 3.42 / 3.53 (no alpha_g in it).
-KOKKOS_INLINE_FUNCTION double particle_reynolds(double rho_g, double slip,
+KOKKOS_FORCEINLINE_FUNCTION double particle_reynolds(double rho_g, double slip,
                                                 double d, double mu_g) {
   return rho_g * detail::dabs(slip) * d / mu_g;
 }
@@ -27,10 +29,15 @@ KOKKOS_INLINE_FUNCTION double particle_reynolds(double rho_g, double slip,
 // exchange coefficient never forms 0 * inf.
 // Correction (PHYSICS.md): 3.41 prints "0.44 if alpha_g Re <= 1000"; the
 // Schiller-Naumann / 0.44 switch is Cd = 0.44 for alpha_g Re >= 1000.
-KOKKOS_INLINE_FUNCTION double gidaspow_cd_times_re(double re_eff) {
+// Branch-free (both sides taken, one selected), as are the voidage factor
+// and the exchange coefficient below: so the source kernel's rows can put
+// them on the vector lanes.
+KOKKOS_FORCEINLINE_FUNCTION double gidaspow_cd_times_re(double re_eff) {
   const double r = detail::nonneg(re_eff);
-  if (r >= kCdReSwitch) return 0.44 * r;
-  return 24.0 * (1.0 + 0.15 * pow(r, 0.687));
+  // pow(0, y) = 0, taken apart: libmvec's vector pow does x = 0 4x slower.
+  const double r0687 = pow(r > 0.0 ? r : 1.0, 0.687);
+  const double schiller_naumann = 24.0 * (1.0 + 0.15 * (r > 0.0 ? r0687 : 0.0));
+  return r >= kCdReSwitch ? 0.44 * r : schiller_naumann;
 }
 
 // Drag coefficient Cd(alpha_g Re), eq. 3.41 (corrected switch).
@@ -59,24 +66,23 @@ KOKKOS_INLINE_FUNCTION double gidaspow_drag_coefficient(double re_eff) {
 // alpha_g^2.65 of the Wen-Yu branch (1 where Ergun applies). It depends on
 // the cell only, so a caller with several bins takes it once per cell and
 // passes it to the overload below.
-KOKKOS_INLINE_FUNCTION double gidaspow_voidage_factor(double alpha_g) {
-  return alpha_g >= kGidaspowAlphaSwitch ? pow(alpha_g, 2.65) : 1.0;
+KOKKOS_FORCEINLINE_FUNCTION double gidaspow_voidage_factor(double alpha_g) {
+  const double wen_yu = pow(alpha_g, 2.65);
+  return alpha_g >= kGidaspowAlphaSwitch ? wen_yu : 1.0;
 }
 
-KOKKOS_INLINE_FUNCTION double gidaspow_exchange_coefficient(
+KOKKOS_FORCEINLINE_FUNCTION double gidaspow_exchange_coefficient(
     double alpha_g, double voidage_factor, double alpha_m, double rho_g,
     double mu_g, double d, double slip) {
   const double am = detail::nonneg(alpha_m);
-  if (am == 0.0) return 0.0;
   const double v = detail::dabs(slip);
-  if (alpha_g >= kGidaspowAlphaSwitch) {
-    const double re_eff = alpha_g * particle_reynolds(rho_g, v, d, mu_g);
-    return 0.75 * gidaspow_cd_times_re(re_eff) * mu_g * am /
-           (d * d * voidage_factor);
-  }
+  const double re_eff = alpha_g * particle_reynolds(rho_g, v, d, mu_g);
+  const double wen_yu = 0.75 * gidaspow_cd_times_re(re_eff) * mu_g * am / (d * d * voidage_factor);
   const double ag = detail::dmax(alpha_g, kAlphaGasFloor);
   const double as_tot = detail::nonneg(1.0 - alpha_g);
-  return 150.0 * am * as_tot * mu_g / (ag * d * d) + 1.75 * rho_g * am * v / d;
+  const double ergun = 150.0 * am * as_tot * mu_g / (ag * d * d) + 1.75 * rho_g * am * v / d;
+  const double K = alpha_g >= kGidaspowAlphaSwitch ? wen_yu : ergun;
+  return am == 0.0 ? 0.0 : K;
 }
 
 KOKKOS_INLINE_FUNCTION double gidaspow_exchange_coefficient(

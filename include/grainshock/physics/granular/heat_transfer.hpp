@@ -4,6 +4,8 @@
 
 #include <Kokkos_Core.hpp>
 
+#include "grainshock/core/vector_math.hpp"
+
 #include "grainshock/physics/granular/bin_arrays.hpp"
 
 namespace grainshock {
@@ -18,12 +20,14 @@ KOKKOS_INLINE_FUNCTION double prandtl_cbrt(double pr) {
   return cbrt(detail::nonneg(pr));
 }
 
-KOKKOS_INLINE_FUNCTION double gunn_nusselt_of_pr13(double alpha_g, double re,
+KOKKOS_FORCEINLINE_FUNCTION double gunn_nusselt_of_pr13(double alpha_g, double re,
                                                    double pr13) {
   const double ag = alpha_g;
-  const double r = detail::nonneg(re);  // pow(0, 0.2) = 0, no guard needed
+  const double r = detail::nonneg(re);
   // Re^0.7 as Re^0.5 Re^0.2: one pow less per bin (within 2 ulp of pow).
-  const double r02 = pow(r, 0.2);
+  // pow(0, 0.2) = 0 taken apart: libmvec's vector pow does x = 0 4x slower.
+  const double r02_of_positive = pow(r > 0.0 ? r : 1.0, 0.2);
+  const double r02 = r > 0.0 ? r02_of_positive : 0.0;
   const double r07 = sqrt(r) * r02;
   return (7.0 - 10.0 * ag + 5.0 * ag * ag) * (1.0 + 0.7 * r02 * pr13) +
          (1.33 - 2.4 * ag + 1.2 * ag * ag) * r07 * pr13;
@@ -37,7 +41,7 @@ KOKKOS_INLINE_FUNCTION double gunn_nusselt(double alpha_g, double re,
 // Volumetric heat exchange coefficient h_mg (W m^-3 K^-1), eq. 3.51:
 // h = 6 alpha_m lambda_g Nu / d^2 (interfacial area 6 alpha/d times lambda Nu/d);
 // q_conv,gm = h (T_g - T_m), eq. 3.50.
-KOKKOS_INLINE_FUNCTION double gunn_heat_transfer_coefficient_of_pr13(
+KOKKOS_FORCEINLINE_FUNCTION double gunn_heat_transfer_coefficient_of_pr13(
     double alpha_g, double alpha_m, double lambda_g, double d, double re,
     double pr13) {
   return 6.0 * detail::nonneg(alpha_m) * lambda_g *

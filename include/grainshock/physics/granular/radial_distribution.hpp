@@ -24,7 +24,7 @@ KOKKOS_INLINE_FUNCTION double sum_alpha_over_d(const double* alpha,
 
 // Gas fraction seen by the RDFs; floored so that 1/alpha_g^n stays finite
 // even for an (invalid) alpha_t >= 1.
-KOKKOS_INLINE_FUNCTION double rdf_gas_fraction(double alpha_t) {
+KOKKOS_FORCEINLINE_FUNCTION double rdf_gas_fraction(double alpha_t) {
   return detail::dmax(1.0 - alpha_t, kAlphaGasFloor);
 }
 
