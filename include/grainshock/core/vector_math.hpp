@@ -13,11 +13,8 @@
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__) && \
     !defined(__CUDACC__) && !defined(__HIPCC__) && !defined(GS_NO_HOST_VECTOR_MATH)
-#define GS_HOST_VECTOR_MATH 1
 extern "C" {
 __attribute__((simd("notinbranch"))) double cbrt(double) noexcept;
 __attribute__((simd("notinbranch"))) double pow(double, double) noexcept;
 }
-#else
-#define GS_HOST_VECTOR_MATH 0
 #endif

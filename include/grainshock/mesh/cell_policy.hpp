@@ -147,30 +147,30 @@ struct VectorisedWholeRows {
 
 inline int row_tasks(const CellRange& r) { return (r.hi[2] - r.lo[2] + kRowsPerTask - 1) / kRowsPerTask; }
 
-// `f` over every cell of `r`: vectorised rows on the host, Kokkos' own
-// tiling on devices.
-template <class F>
-void parallel_for_vectorised(const std::string& name, const CellRange& r, const F& f) {
+// `f` over every cell of `r`: on the host the rows of `r` in tasks of
+// kRowsPerTask, each task run by Rows<F> (VectorisedRows, VectorisedWholeRows,
+// RowChunks); on devices one cell per thread, with Kokkos' own tiling.
+template <template <class> class Rows, class F>
+void parallel_for_rows(const std::string& name, const CellRange& r, const F& f) {
   if constexpr (kHostCells) {
     using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
     Kokkos::parallel_for(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
-                         VectorisedRows<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
+                         Rows<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
   } else {
     Kokkos::parallel_for(name, cell_policy(r), f);
   }
 }
 
-// `f` over every cell of `r`, every cell on a vector lane on the host
-// (VectorisedWholeRows); Kokkos' own tiling on devices.
+// `f` over every cell of `r`, vectorised rows on the host.
+template <class F>
+void parallel_for_vectorised(const std::string& name, const CellRange& r, const F& f) {
+  parallel_for_rows<VectorisedRows>(name, r, f);
+}
+
+// `f` over every cell of `r`, every cell on a vector lane on the host.
 template <class F>
 void parallel_for_vectorised_whole_rows(const std::string& name, const CellRange& r, const F& f) {
-  if constexpr (kHostCells) {
-    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
-    Kokkos::parallel_for(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
-                         VectorisedWholeRows<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
-  } else {
-    Kokkos::parallel_for(name, cell_policy(r), f);
-  }
+  parallel_for_rows<VectorisedWholeRows>(name, r, f);
 }
 
 // On the host, f.chunk(b, k, j, i0, ihi) for each chunk [i0, i0 +
@@ -191,13 +191,7 @@ struct RowChunks {
 
 template <class F>
 void parallel_for_row_chunks(const std::string& name, const CellRange& r, const F& f) {
-  if constexpr (kHostCells) {
-    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
-    Kokkos::parallel_for(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
-                         RowChunks<F>{f, r.lo[2], r.hi[2], r.lo[3], r.hi[3]});
-  } else {
-    Kokkos::parallel_for(name, cell_policy(r), f);
-  }
+  parallel_for_rows<RowChunks>(name, r, f);
 }
 
 // The largest f(b, k, j, i) over `r` (f returns a double), vectorised rows
