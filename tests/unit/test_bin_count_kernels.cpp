@@ -104,7 +104,7 @@ void expect_closures_independent_of_row_position(unsigned seed) {
   vars.nbins = NB;
   gs::GranularModel model;
   model.bins.n = NB;
-  const double diameters[2] = {5e-6, 40e-6};
+  const double diameters[4] = {5e-6, 40e-6, 12e-6, 100e-6};
   for (int l = 0; l < NB; ++l) model.bins.mat[l] = {diameters[l], 1500.0 + 400.0 * l, 0.9 - 0.05 * l, 800.0};
   model.friction.Fr = 0.1;
   model.friction.alpha_c = 0.5;
@@ -154,6 +154,8 @@ void expect_closures_independent_of_row_position(unsigned seed) {
 TEST(BinCount, ClosuresOfACellDoNotDependOnWhereItSitsInItsRow) {
   expect_closures_independent_of_row_position<1>(13);
   expect_closures_independent_of_row_position<2>(17);
+  expect_closures_independent_of_row_position<3>(19);
+  expect_closures_independent_of_row_position<4>(23);
 }
 
 // The rows of OneGasMixtureToPrimitive and NonConservativeTerms with the

@@ -24,19 +24,7 @@ struct BinCell {
 template <int NB>
 constexpr int bin_capacity = NB > 0 ? NB : granular::kMaxBins;
 
-// f(l) for the bins 0..n-1: unrolled when NB fixes the count (so a cell's
-// per-bin arrays become registers, and a loop over cells can take the
-// vector lanes), a plain loop over the run-time count n otherwise
-// (unrolling that made the closures 3x slower).
-template <int NB, class F>
-KOKKOS_FORCEINLINE_FUNCTION void for_each_bin_of(int n, F&& f) {
-  if constexpr (NB > 0) {
-    GS_UNROLL
-    for (int l = 0; l < NB; ++l) f(l);
-  } else {
-    for (int l = 0; l < n; ++l) f(l);
-  }
-}
+using granular::for_each_bin_of;
 
 template <int NB>
 struct MixtureCellOf {

@@ -70,12 +70,16 @@ struct GranularClosures {
       e[l] = model.bins.mat[l].restitution;
       alpha_t += alpha[l] > 0.0 ? alpha[l] : 0.0;
     });
-    const double alpha_max = granular::yu_standish_max_packing(packing, alpha, n);
+    double alpha_max;
+    if constexpr (NB > 0)
+      alpha_max = granular::yu_standish_max_packing_of<NB>(packing, alpha);
+    else
+      alpha_max = granular::yu_standish_max_packing(packing, alpha, n);
     const double e_mix = granular::mixture_restitution(alpha, rho, e, n, model.bins.mat[0].restitution);
     row_of(C, b, vars.closure_alpha_max(), k, j)[i] = alpha_max;
     double c_s = granular::mixture_compaction_speed(alpha, rho, theta, n, e_mix, alpha_max, model.friction);
     for_each_bin([&](const int l) {
-      const double p_s = granular::solids_pressure_poly(l, alpha, rho, d, theta, n, e, model.rdf);
+      const double p_s = granular::solids_pressure_poly<NB>(l, alpha, rho, d, theta, n, e, model.rdf);
       row_of(C, b, vars.closure_solids_pressure(l), k, j)[i] = p_s;
       row_of(C, b, vars.closure_friction_pressure(l), k, j)[i] =
           granular::friction_pressure(alpha[l], alpha_t, alpha_max, model.friction);

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "grainshock/core/unroll.hpp"
+
 namespace grainshock {
 namespace granular {
 
@@ -40,6 +42,20 @@ KOKKOS_INLINE_FUNCTION double dabs(double a) { return a < 0.0 ? -a : a; }
 KOKKOS_INLINE_FUNCTION double nonneg(double a) { return a > 0.0 ? a : 0.0; }
 
 }  // namespace detail
+
+// f(l) for the bins 0..n-1: unrolled when NB fixes the count (so a cell's
+// per-bin arrays become registers, and a loop over cells can take the
+// vector lanes), a plain loop over the run-time count n otherwise
+// (unrolling that made the closures 3x slower).
+template <int NB, class F>
+KOKKOS_FORCEINLINE_FUNCTION void for_each_bin_of(int n, F&& f) {
+  if constexpr (NB > 0) {
+    GS_UNROLL
+    for (int l = 0; l < NB; ++l) f(l);
+  } else {
+    for (int l = 0; l < n; ++l) f(l);
+  }
+}
 
 // Total solids volume fraction alpha_t = sum_l alpha_l (negative entries,
 // from truncation error, count as zero).

@@ -77,7 +77,10 @@ KOKKOS_INLINE_FUNCTION double mixture_compaction_speed_sq(
   }
   // Branch-free, as the rest of the closures: without solids the averages
   // are formed from harmless values and selected away.
-  const bool solids = (a_mix > 0.0) & (arho > 0.0);
+  // (arho > 0 alone: material densities are positive, so it implies a_mix >
+  // 0, and with one bin GCC turned the pair of tests into a select of the
+  // invariant density, which it cannot put on the vector lanes.)
+  const bool solids = arho > 0.0;
   const double rho_mix = solids ? arho / a_mix : 1.0;          // 3.34
   const double theta_mix = solids ? arho_theta / arho : 0.0;   // 3.36
   const double c2 = collisional_compaction_speed_sq(a_mix, theta_mix, e, alpha_max) +

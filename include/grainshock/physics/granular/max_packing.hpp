@@ -4,6 +4,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include "grainshock/core/unroll.hpp"
 #include "grainshock/physics/granular/bin_arrays.hpp"
 
 namespace grainshock {
@@ -106,6 +107,38 @@ template <int CAP>
 KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
     const PackingTable<CAP>& t, const double* alpha) {
   return yu_standish_max_packing(t, alpha, t.n);
+}
+
+// The same for a table of exactly N bins, its loops unrolled: a kernel on
+// the vector lanes needs them gone (GCC vectorises no loop nest around the
+// run-time form for 1, 3 or 4 bins). One bin: a^max itself (an empty sum
+// gives den = 1 and a^max <= 1).
+template <int N>
+KOKKOS_FORCEINLINE_FUNCTION double yu_standish_max_packing_of(const PackingTable<N>& t, const double* alpha) {
+  if constexpr (N == 1) {
+    return t.alpha_max[0];
+  } else {
+    double at = 0.0;
+    GS_UNROLL
+    for (int j = 0; j < N; ++j) at += detail::nonneg(alpha[j]);
+    double x[N];
+    GS_UNROLL
+    for (int j = 0; j < N; ++j) x[j] = at > 0.0 ? detail::nonneg(alpha[j]) / at : 0.0;  // a quotient: see above
+    double result = 1.0;
+    bool any = false;
+    GS_UNROLL
+    for (int i = 0; i < N; ++i) {
+      double sum = 0.0;
+      GS_UNROLL
+      for (int j = 0; j < N; ++j) sum += t.coef[i][j] * x[j];
+      const double den = 1.0 - sum;
+      const bool usable = den > 1e-12;
+      const double bound = t.alpha_max[i] / (usable ? den : 1.0);
+      result = usable ? detail::dmin(result, bound) : result;
+      any = any | usable;
+    }
+    return any ? result : t.fallback;
+  }
 }
 
 // The same from the sizes, for one cell (the table built on the spot).

@@ -82,7 +82,10 @@ KOKKOS_INLINE_FUNCTION double collisional_pressure_pair(
 // Polydisperse solids pressure of bin l, eq. 3.13:
 //   P_s,l = a_l rho_l Theta_l + sum_m P_c,lm,
 // with g0_lm from the selected RDF (Lebowitz 3.15 by default) and the pair
-// restitution e_lm of pair_restitution.hpp from the bins' own e.
+// restitution e_lm of pair_restitution.hpp from the bins' own e. NB > 0
+// fixes the count (nbins is then NB) and unrolls the pair loop, which a
+// kernel on the vector lanes needs (GCC leaves it rolled from 3 bins on).
+template <int NB = 0>
 KOKKOS_INLINE_FUNCTION double solids_pressure_poly(
     int l, const double* alpha, const double* rho, const double* d,
     const double* theta, int nbins, const double* e,
@@ -90,11 +93,11 @@ KOKKOS_INLINE_FUNCTION double solids_pressure_poly(
   const double ag = rdf_gas_fraction(total_solids_fraction(alpha, nbins));
   const double S = sum_alpha_over_d(alpha, d, nbins);
   double p = detail::nonneg(alpha[l]) * rho[l] * detail::nonneg(theta[l]);
-  for (int m = 0; m < nbins; ++m) {
+  for_each_bin_of<NB>(nbins, [&](const int m) {
     const double g0 = radial_distribution(rdf, ag, S, d[l], d[m]);
     p += collisional_pressure_pair(alpha[l], rho[l], d[l], theta[l], alpha[m],
                                    rho[m], d[m], theta[m], g0, pair_restitution(e[l], e[m]));
-  }
+  });
   return p;
 }
 
