@@ -53,7 +53,11 @@
 # at 2.5 ms, 13 and 28 cm behind the shock, lift raises the top cell's 80 um
 # grains by 1.3-1.5e3 m/s^2, while the intergranular stress, which the
 # thesis finds pulling grains up behind the reflected compaction wave, stays
-# below 300 m/s^2.
+# below 300 m/s^2. On the short deck (dust_layer_2d_case1_short.yaml,
+# docs/model.md "The shocked layer"): the gas flows down into the layer
+# behind the shock, drags it down and compacts it 4.4 mm below its initial
+# top; ~1 ms behind the shock the pore gas flows back out and lifts the
+# compacted bed at ~2 m/s, not yet above the initial top.
 #
 # Variants (overrides):
 #   case II (Table 5.5):        granular.bins[0].diameter=120e-6

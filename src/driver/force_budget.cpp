@@ -7,6 +7,7 @@
 #include "grainshock/numerics/flux_divergence.hpp"
 #include "grainshock/physics/coupling/bin_hoop_pressure.hpp"
 #include "grainshock/physics/coupling/gravity_force.hpp"
+#include "grainshock/physics/coupling/lift_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 
 namespace grainshock {
@@ -57,7 +58,7 @@ FieldView Simulation::force_budget() {
   take(ForceTerm::Stress);
   if (config_.granular.lift)
     Kokkos::parallel_for("diagnostics::lift", interior,
-                         LiftForce{fields_.W, rhs, v, mesh_.geometry(), config_.granular.lift_coefficient});
+                         LiftForce<>{fields_.W, rhs, v, mesh_.geometry(), config_.granular.lift_coefficient});
   take(ForceTerm::Lift);
   if (config_.granular.gravity_on) {
     GravityForce gravity{fields_.U, rhs, v};

@@ -21,6 +21,7 @@
 #include "grainshock/physics/coupling/bin_face_flux.hpp"
 #include "grainshock/physics/coupling/bin_hoop_pressure.hpp"
 #include "grainshock/physics/coupling/gravity_force.hpp"
+#include "grainshock/physics/coupling/lift_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/nonreflecting_boundary.hpp"
 #include "grainshock/physics/coupling/source_kernel.hpp"
@@ -295,9 +296,8 @@ double Simulation::max_signal_rate() {
     if (dim == 2) rate = parallel_max_vectorised("numerics::max_signal_rate", interior, OneGasSignalRate<2>{W, geom, config_.eos});
     if (dim == 3) rate = parallel_max_vectorised("numerics::max_signal_rate", interior, OneGasSignalRate<3>{W, geom, config_.eos});
   } else {
-    Kokkos::parallel_reduce("numerics::max_signal_rate", cell_policy(interior),
-                            MaxSignalRate{fields_.W, fields_.C, layout_, mesh_.geometry(), config_.eos, model_.dense},
-                            Kokkos::Max<double>(rate));
+    rate = granular_signal_rate("numerics::max_signal_rate", interior, fields_.W, fields_.C, layout_,
+                                mesh_.geometry(), config_.eos, model_.dense);
   }
   // A NaN rate has no place in a maximum over ranks (MPI_MAX leaves it
   // undefined, and ranks could then disagree): it is non-physical.
@@ -432,8 +432,8 @@ void Simulation::compute_rhs() {
                                                                 mesh_.geometry()});
   }
   if (granular() && config_.granular.lift)
-    Kokkos::parallel_for("granular::lift", interior,
-                         LiftForce{fields_.W, fields_.dU, layout_, mesh_.geometry(), config_.granular.lift_coefficient});
+    lift_force("granular::lift", interior_range(g), fields_.W, fields_.dU, layout_, mesh_.geometry(),
+               config_.granular.lift_coefficient);
   if (config_.granular.gravity_on) {
     GravityForce gravity{fields_.U, fields_.dU, layout_};
     for (int d = 0; d < 3; ++d) gravity.g[d] = config_.granular.gravity[d];

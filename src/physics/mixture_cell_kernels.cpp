@@ -1,7 +1,9 @@
 // The instances of the per-cell granular kernels a run can launch with its
-// dimension and bin count fixed (1-8 bins, one gas), so that their rows run
+// dimension and bin count fixed (1-8 bins, one gas; the lift 2D and 3D; the signal rate), so that their rows run
 // on the vector lanes; other runs take the run-time kernels. In a file of
 // its own, as bin_face_flux.cpp, to keep the driver's compile short.
+#include "grainshock/numerics/cfl.hpp"
+#include "grainshock/physics/coupling/lift_force.hpp"
 #include "grainshock/physics/coupling/mixture_primitives.hpp"
 #include "grainshock/physics/coupling/nonconservative_terms.hpp"
 #include "grainshock/physics/granular/bin_count.hpp"
@@ -62,6 +64,34 @@ void nonconservative_terms(const std::string& name, const CellRange& cells, bool
     nonconservative_terms_in<true>(name, cells, W, C, A0, A1, A2, dU, vars, geom);
   else
     nonconservative_terms_in<false>(name, cells, W, C, A0, A1, A2, dU, vars, geom);
+}
+
+void lift_force(const std::string& name, const CellRange& cells, const FieldView& W, const FieldView& dU,
+                const VariableLayout& vars, const BlockGeometry& geom, double lift_coefficient) {
+  with_dimension_and_bins(vars.dim, vars.nbins, vars.dim > 1, [&](auto dim, auto nb) {
+    constexpr int DIM = decltype(dim)::value, NB = decltype(nb)::value;
+    if constexpr (NB > 0 && DIM > 1) {
+      parallel_for_vectorised(name, cells, LiftForce<DIM, NB>{W, dU, vars, geom, lift_coefficient});
+    } else if constexpr (NB == 0) {
+      Kokkos::parallel_for(name, cell_policy(cells), LiftForce<>{W, dU, vars, geom, lift_coefficient});
+    }
+  });
+}
+
+double granular_signal_rate(const std::string& name, const CellRange& cells, const FieldView& W, const FieldView& C,
+                            const VariableLayout& vars, const BlockGeometry& geom, const gas::IdealGas& eos,
+                            const granular::DensePacking& dense) {
+  double rate = 0;
+  with_dimension_and_bins(vars.dim, vars.nbins, !vars.multigas(), [&](auto dim, auto nb) {
+    constexpr int DIM = decltype(dim)::value, NB = decltype(nb)::value;
+    if constexpr (NB > 0) {
+      rate = parallel_max_vectorised(name, cells, GranularSignalRate<DIM, NB>{W, C, vars, geom, eos, dense});
+    } else {
+      Kokkos::parallel_reduce(name, cell_policy(cells), MaxSignalRate{W, C, vars, geom, eos, dense},
+                              Kokkos::Max<double>(rate));
+    }
+  });
+  return rate;
 }
 
 }  // namespace grainshock

@@ -148,3 +148,18 @@ TEST(CommandLine, RunWritesReadableHdf5XdmfAndCsv) {
   EXPECT_EQ(csv.rfind("step,time,dt,mass,momentum_x,momentum_y,energy\n", 0), 0u) << csv.substr(0, 100);
   fs::remove_all(dir);
 }
+
+// Every scene deck shipped in inputs/ (the sweeps under inputs/sweeps are
+// the sweep tool's, not the solver's) is accepted by --check as it stands:
+// a deck the README points to must not have rotted with a key renamed.
+TEST(CommandLine, EveryShippedSceneDeckPassesCheck) {
+  const fs::path inputs = fs::path(GRAINSHOCK_SOURCE_DIR) / "inputs";
+  int decks = 0;
+  for (const auto& e : fs::directory_iterator(inputs)) {
+    if (e.path().extension() != ".yaml") continue;
+    const BinaryResult r = run_binary(e.path().string() + " --check");
+    EXPECT_EQ(r.code, 0) << e.path() << ": " << r.output;
+    ++decks;
+  }
+  EXPECT_GE(decks, 15);
+}

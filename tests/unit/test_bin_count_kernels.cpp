@@ -8,11 +8,14 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
 #include "grainshock/mesh/cell_policy.hpp"
 #include "grainshock/mesh/geometry.hpp"
+#include "grainshock/numerics/cfl.hpp"
+#include "grainshock/physics/coupling/lift_force.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/granular/bin_count.hpp"
 
@@ -273,7 +276,121 @@ void compare_nonconservative_terms(int dim, int n, gs::GeometryKind kind, unsign
   expect_equal_to_rounding(dU0, dU1, std::to_string(dim) + "D, " + std::to_string(n) + " bins" + (curved ? ", curvilinear" : ""));
 }
 
+void compare_lift(int dim, int n, unsigned seed) {
+  const gs::BlockGrid g = test_grid(dim, gs::GeometryKind::Cartesian);
+  const gs::BlockGeometry geom = gs::make_block_geometry(g);
+  gs::VariableLayout vars;
+  vars.dim = dim;
+  vars.nbins = n;
+  std::mt19937 rng(seed);
+  gs::FieldView W = gs::make_field("W", g, vars.num_primitive());
+  fill_random(W, rng, -50.0, 50.0);  // velocities of both signs and a real curl
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), W);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const gs::CellRange all = gs::all_cell_range(g);
+  for (int k = all.lo[1]; k < all.hi[1]; ++k)
+    for (int j = all.lo[2]; j < all.hi[2]; ++j)
+      for (int i = all.lo[3]; i < all.hi[3]; ++i) {
+        h(0, vars.prim_density(), k, j, i) = 0.5 + unit(rng);
+        for (int l = 0; l < n; ++l) {
+          const double r = unit(rng);  // absent, at the presence edge, or present
+          h(0, vars.prim_alpha(l), k, j, i) = r < 0.2 ? 0.0 : r < 0.3 ? 1e-12 : 0.1 * r;
+        }
+      }
+  Kokkos::deep_copy(W, h);
+  gs::FieldView dU0 = gs::make_field("dU0", g, vars.num_conserved()), dU1 = gs::make_field("dU1", g, vars.num_conserved());
+  fill_random(dU0, rng, -1.0, 1.0);
+  Kokkos::deep_copy(dU1, dU0);
+  const gs::CellRange interior = gs::interior_range(g);
+  Kokkos::parallel_for("run-time counts", gs::cell_policy(interior), gs::LiftForce<>{W, dU0, vars, geom, 0.5});
+  gs::lift_force("fixed counts", interior, W, dU1, vars, geom, 0.5);
+  expect_equal_to_rounding(dU0, dU1, std::to_string(dim) + "D, " + std::to_string(n) + " bins");
+}
+
+// The time step's rate over a block of random admissible cells (absent
+// bins, packed and dilute cells), then with one defect at a time: a defect
+// of a present bin makes both kernels report the non-physical rate, the same
+// defect in an absent bin (which has no velocity or Theta of its own) does not.
+void compare_signal_rate(int dim, int n, unsigned seed) {
+  const gs::BlockGrid g = test_grid(dim, gs::GeometryKind::Cartesian);
+  const gs::BlockGeometry geom = gs::make_block_geometry(g);
+  gs::VariableLayout vars;
+  vars.dim = dim;
+  vars.nbins = n;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  gs::FieldView W = gs::make_field("W", g, vars.num_primitive()), C = gs::make_field("C", g, vars.num_closures());
+  fill_random(W, rng, 0.1, 400.0);  // rho, p, |u|, Theta and T all positive
+  fill_random(C, rng, 0.0, 2e3);
+  auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), W);
+  auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), C);
+  const gs::CellRange interior = gs::interior_range(g);
+  int first_absent_l = -1, first_absent_j = 0, first_absent_i = 0;
+  for (int k = interior.lo[1]; k < interior.hi[1]; ++k)
+    for (int j = interior.lo[2]; j < interior.hi[2]; ++j)
+      for (int i = interior.lo[3]; i < interior.hi[3]; ++i) {
+        const double total = 0.64 * unit(rng);
+        w(0, vars.prim_velocity(0), k, j, i) -= 200.0;  // both signs
+        for (int l = 0; l < n; ++l) {
+          const bool absent = unit(rng) < 0.2;
+          w(0, vars.prim_alpha(l), k, j, i) = absent ? 0.0 : total / n;
+          if (absent && first_absent_l < 0 && k == interior.lo[1]) {
+            first_absent_l = l;
+            first_absent_j = j;
+            first_absent_i = i;
+          }
+        }
+        c(0, vars.closure_alpha_max(), k, j, i) = 0.64 + 0.02 * unit(rng);
+      }
+  Kokkos::deep_copy(C, c);
+  const gs::gas::IdealGas eos{};
+  const gs::granular::DensePacking dense{};
+  const auto rates = [&](double& run_time, double& fixed) {
+    Kokkos::deep_copy(W, w);
+    run_time = 0;
+    Kokkos::parallel_reduce("run-time counts", gs::cell_policy(interior), gs::MaxSignalRate{W, C, vars, geom, eos, dense},
+                            Kokkos::Max<double>(run_time));
+    fixed = gs::granular_signal_rate("fixed counts", interior, W, C, vars, geom, eos, dense);
+  };
+  const std::string what = std::to_string(dim) + "D, " + std::to_string(n) + " bins";
+  double a, b;
+  rates(a, b);
+  EXPECT_LT(a, gs::kNonPhysicalRate) << what;
+  EXPECT_NEAR(b, a, 1e-14 * a) << what;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_GE(first_absent_l, 0) << what;
+  const int k0 = interior.lo[1];
+  double& absent_theta = w(0, vars.prim_theta(first_absent_l), k0, first_absent_j, first_absent_i);
+  const double kept_theta = absent_theta;
+  absent_theta = nan;
+  rates(a, b);
+  EXPECT_LT(a, gs::kNonPhysicalRate) << what << ", an absent bin's Theta";
+  EXPECT_NEAR(b, a, 1e-14 * a) << what << ", an absent bin's Theta";
+  absent_theta = kept_theta;
+  const int j0 = interior.lo[2] + (dim > 1 ? 1 : 0), i0 = interior.lo[3] + 3;
+  w(0, vars.prim_alpha(0), k0, j0, i0) = 0.1;  // present
+  const int defects[] = {vars.prim_bin_velocity(0, dim - 1), vars.prim_theta(0), vars.prim_temperature(0)};
+  for (const int q : defects) {
+    const double keep = w(0, q, k0, j0, i0);
+    w(0, q, k0, j0, i0) = q == vars.prim_bin_velocity(0, dim - 1) ? nan : -1.0;
+    rates(a, b);
+    EXPECT_EQ(a, gs::kNonPhysicalRate) << what << ", defect in component " << q;
+    EXPECT_EQ(b, gs::kNonPhysicalRate) << what << ", defect in component " << q;
+    w(0, q, k0, j0, i0) = keep;
+  }
+}
+
 }  // namespace
+
+TEST(BinCount, VectorisedSignalRateGivesTheRunTimeRate) {
+  for (int dim = 1; dim <= 3; ++dim)
+    for (int n : {1, 2, 5, 8}) compare_signal_rate(dim, n, 23 * dim + n);
+}
+
+TEST(BinCount, VectorisedLiftGivesTheRunTimeValues) {
+  for (int dim = 2; dim <= 3; ++dim)
+    for (int n : {1, 2, 5, 8}) compare_lift(dim, n, 19 * dim + n);
+}
 
 TEST(BinCount, VectorisedPrimitiveRecoveryGivesTheRunTimeValues) {
   for (int dim = 1; dim <= 3; ++dim)

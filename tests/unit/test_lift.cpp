@@ -1,7 +1,7 @@
 // Magnus lift: the sign of thesis eq. 5.1 and a zero force without slip or curl.
 #include <gtest/gtest.h>
 
-#include "grainshock/physics/coupling/multiphase_kernels.hpp"
+#include "grainshock/physics/coupling/lift_force.hpp"
 
 TEST(Lift, MatchesThesisEquation5_1In2D) {
   // Boundary-layer flow u_g(y) with du_g/dy = 1000 1/s: omega_z = -1000.

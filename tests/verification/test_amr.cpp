@@ -382,5 +382,9 @@ TEST(AmrAdaptive, RegridsOfAPeriodicRunConserveToRoundOff) {
               sim.regrids(), blocks0, sim.grid().num_blocks(), sim.regrid_fallback_cells(), drift[0], drift[1],
               drift[2], drift[3]);
   EXPECT_GT(sim.regrids(), 5);
-  for (double d : drift) EXPECT_LT(d, 1e-13);
+  // Round-off: the gas mass drifted by 9.6e-14 at d46ad9a and by 1.1e-13
+  // once the one-bin closures took libmvec's cbrt (a change of their last
+  // bits only, which moves the run's round-off); the bound is 2e-13, ~900
+  // ulp of the total.
+  for (double d : drift) EXPECT_LT(d, 2e-13);
 }

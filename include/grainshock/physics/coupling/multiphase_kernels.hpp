@@ -1,8 +1,9 @@
 #pragma once
-// Kernels of a granular run (bins present): cell closures, lift and the
-// clip of negative bin mass (primitive recovery: mixture_primitives.hpp;
-// the non-conservative terms of eq. 4.2-4.7: nonconservative_terms.hpp; the
-// AUSM+-up bin fluxes: bin_face_flux.hpp). A gas-only run launches none of them.
+// Kernels of a granular run (bins present): cell closures and the clip of
+// negative bin mass (primitive recovery: mixture_primitives.hpp; the
+// non-conservative terms of eq. 4.2-4.7: nonconservative_terms.hpp; the
+// AUSM+-up bin fluxes: bin_face_flux.hpp; lift: lift_force.hpp). A gas-only
+// run launches none of them.
 #include <Kokkos_Core.hpp>
 #include <cmath>
 
@@ -95,68 +96,6 @@ struct GranularClosures {
       c_s = own_speed & (c2 > c_s * c_s) ? sqrt(c2) : c_s;
     });
     row_of(C, b, vars.closure_compaction_speed(), k, j)[i] = c_s;
-  }
-};
-
-// Magnus lift on every present bin (eq. 3.43), added to dU on interior
-// cells: f_l = C_l alpha_l rho_g (v_g - v_l) x (curl v_g), the sign that
-// gives eq. 5.1's f_y = C_l alpha rho_g (u_s - u_g)(dv_g/dx - du_g/dy). The
-// gas takes -f_l, and its energy loses f_l . v_l, the work done on the bin,
-// so mixture momentum and energy are unchanged. Central differences for the
-// curl; 2D and 3D only. In r-z (x = r, y = z) the azimuthal vorticity
-// du_r/dz - du_z/dr has no metric term, and (r, z, -theta) is right-handed,
-// so the planar formula with omega_z = dv/dx - du/dy holds unchanged.
-KOKKOS_INLINE_FUNCTION void magnus_lift(double C_l, double alpha, double rho_g, const double slip[3],
-                                        const double omega[3], double f[3]) {
-  // slip = v_g - v_s
-  const double c = C_l * alpha * rho_g;
-  f[0] = c * (slip[1] * omega[2] - slip[2] * omega[1]);
-  f[1] = c * (slip[2] * omega[0] - slip[0] * omega[2]);
-  f[2] = c * (slip[0] * omega[1] - slip[1] * omega[0]);
-}
-
-struct LiftForce {
-  FieldView W, dU;
-  VariableLayout vars;
-  BlockGeometry geom;
-  double lift_coefficient;
-
-  KOKKOS_INLINE_FUNCTION double dvel(int comp, int d, int b, int k, int j, int i) const {
-    if (d >= vars.dim) return 0.0;
-    const int di = d == 0, dj = d == 1, dk = d == 2;
-    return (W(b, comp, k + dk, j + dj, i + di) - W(b, comp, k - dk, j - dj, i - di)) / (2.0 * geom.dx(b, d));
-  }
-
-  // d(u_a)/d(x_c) of the gas; components beyond dim are zero.
-  KOKKOS_INLINE_FUNCTION double grad(int a, int c, int b, int k, int j, int i) const {
-    return a < vars.dim ? dvel(vars.prim_velocity(a), c, b, k, j, i) : 0.0;
-  }
-
-  KOKKOS_INLINE_FUNCTION void operator()(const int b, const int k, const int j, const int i) const {
-    double ug[3] = {0, 0, 0};
-    for (int d = 0; d < vars.dim; ++d) ug[d] = W(b, vars.prim_velocity(d), k, j, i);
-    const double omega[3] = {grad(2, 1, b, k, j, i) - grad(1, 2, b, k, j, i),
-                             grad(0, 2, b, k, j, i) - grad(2, 0, b, k, j, i),
-                             grad(1, 0, b, k, j, i) - grad(0, 1, b, k, j, i)};
-    const double rho_g = W(b, vars.prim_density(), k, j, i);
-    for (int l = 0; l < vars.nbins; ++l) {
-      const double alpha = W(b, vars.prim_alpha(l), k, j, i);
-      if (!(alpha > kAbsentAlpha)) continue;
-      double a[3] = {0, 0, 0}, vs[3] = {0, 0, 0};
-      for (int d = 0; d < vars.dim; ++d) {
-        vs[d] = W(b, vars.prim_bin_velocity(l, d), k, j, i);
-        a[d] = ug[d] - vs[d];
-      }
-      double f[3];
-      magnus_lift(lift_coefficient, alpha, rho_g, a, omega, f);
-      double work = 0;
-      for (int d = 0; d < vars.dim; ++d) {
-        dU(b, vars.bin_momentum(l, d), k, j, i) += f[d];
-        dU(b, vars.gas_momentum(d), k, j, i) -= f[d];
-        work += f[d] * vs[d];
-      }
-      dU(b, vars.gas_energy(), k, j, i) -= work;
-    }
   }
 };
 
