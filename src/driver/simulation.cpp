@@ -238,13 +238,7 @@ void Simulation::convert_to_primitives(const CellRange& cells, ExchangeInFlight*
     mixture_to_primitive("granular::conserved_to_primitive", cells, fields_.U, fields_.W, layout_, config_.eos,
                          config_.granular.bins, config_.species);
     if (in_flight) in_flight->progress();
-    with_bin_count(layout_.nbins, [&](auto nb) {
-      const GranularClosures<decltype(nb)::value> closures{fields_.W, fields_.C, layout_, model_};
-      if constexpr (decltype(nb)::value > 0)
-        parallel_for_vectorised_whole_rows("granular::closures", cells, closures);
-      else
-        Kokkos::parallel_for("granular::closures", cell_policy(cells), closures);
-    });
+    granular_closures("granular::closures", cells, fields_.W, fields_.C, layout_, model_);
   } else if (layout_.multigas()) {
     Kokkos::parallel_for("gas::conserved_to_primitive_multigas", cell_policy(cells),
                          gas::MultigasConservedToPrimitive{fields_.U, fields_.W, layout_, config_.species});

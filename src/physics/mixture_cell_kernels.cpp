@@ -1,10 +1,13 @@
 // The instances of the per-cell granular kernels a run can launch with its
-// dimension and bin count fixed (1-8 bins, one gas; the lift 2D and 3D; the signal rate), so that their rows run
-// on the vector lanes; other runs take the run-time kernels. In a file of
+// bin count fixed (1-8 bins), so that their rows run on the vector lanes:
+// the primitive recovery, the non-conservative terms, the lift (2D and 3D)
+// and the time-step rate with the dimension fixed too and one gas, the
+// closures with any gas. Other runs take the run-time kernels. In a file of
 // its own, as bin_face_flux.cpp, to keep the driver's compile short.
 #include "grainshock/numerics/cfl.hpp"
 #include "grainshock/physics/coupling/lift_force.hpp"
 #include "grainshock/physics/coupling/mixture_primitives.hpp"
+#include "grainshock/physics/coupling/multiphase_kernels.hpp"
 #include "grainshock/physics/coupling/nonconservative_terms.hpp"
 #include "grainshock/physics/granular/bin_count.hpp"
 
@@ -92,6 +95,18 @@ double granular_signal_rate(const std::string& name, const CellRange& cells, con
     }
   });
   return rate;
+}
+
+void granular_closures(const std::string& name, const CellRange& cells, const FieldView& W, const FieldView& C,
+                       const VariableLayout& vars, const GranularModel& model) {
+  with_bin_count<8>(vars.nbins, [&](auto nb) {
+    constexpr int NB = decltype(nb)::value;
+    const GranularClosures<NB> closures{W, C, vars, model};
+    if constexpr (NB > 0)
+      parallel_for_vectorised_whole_rows(name, cells, closures);
+    else
+      Kokkos::parallel_for(name, cell_policy(cells), closures);
+  });
 }
 
 }  // namespace grainshock

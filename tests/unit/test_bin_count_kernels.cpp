@@ -43,7 +43,7 @@ void compare_closures(int n, unsigned seed) {
   vars.nbins = n;
   gs::GranularModel model;
   model.bins.n = n;
-  const double diameters[4] = {5e-6, 40e-6, 120e-6, 400e-6};
+  const double diameters[8] = {5e-6, 40e-6, 120e-6, 400e-6, 10e-6, 80e-6, 15e-6, 200e-6};
   for (int l = 0; l < n; ++l) model.bins.mat[l] = {diameters[l], 1500.0 + 400.0 * l, 0.9 - 0.05 * l, 800.0};
   model.friction.Fr = 0.1;
   model.friction.alpha_c = 0.5;
@@ -88,6 +88,8 @@ TEST(BinCount, FixedCountClosuresEqualTheRunTimeCountClosures) {
   compare_closures<2>(2, 5);
   compare_closures<3>(3, 7);
   compare_closures<4>(4, 11);
+  compare_closures<6>(6, 13);
+  compare_closures<8>(8, 17);
 }
 
 // The closures call cbrt, which on the vector lanes is libmvec's
@@ -107,7 +109,7 @@ void expect_closures_independent_of_row_position(unsigned seed) {
   vars.nbins = NB;
   gs::GranularModel model;
   model.bins.n = NB;
-  const double diameters[4] = {5e-6, 40e-6, 12e-6, 100e-6};
+  const double diameters[8] = {5e-6, 40e-6, 12e-6, 100e-6, 20e-6, 7e-6, 60e-6, 250e-6};
   for (int l = 0; l < NB; ++l) model.bins.mat[l] = {diameters[l], 1500.0 + 400.0 * l, 0.9 - 0.05 * l, 800.0};
   model.friction.Fr = 0.1;
   model.friction.alpha_c = 0.5;
@@ -159,6 +161,7 @@ TEST(BinCount, ClosuresOfACellDoNotDependOnWhereItSitsInItsRow) {
   expect_closures_independent_of_row_position<2>(17);
   expect_closures_independent_of_row_position<3>(19);
   expect_closures_independent_of_row_position<4>(23);
+  expect_closures_independent_of_row_position<8>(29);
 }
 
 // The rows of OneGasMixtureToPrimitive and NonConservativeTerms with the

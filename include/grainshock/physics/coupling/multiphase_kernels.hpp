@@ -6,6 +6,7 @@
 // run launches none of them.
 #include <Kokkos_Core.hpp>
 #include <cmath>
+#include <string>
 
 #include "grainshock/core/unroll.hpp"
 #include "grainshock/mesh/block_grid.hpp"
@@ -98,6 +99,12 @@ struct GranularClosures {
     row_of(C, b, vars.closure_compaction_speed(), k, j)[i] = c_s;
   }
 };
+
+// The closures on `cells`, by the instance with the run's bin count fixed
+// (1-8 bins, every cell on the vector lanes), else the run-time one
+// (src/physics/mixture_cell_kernels.cpp).
+void granular_closures(const std::string& name, const CellRange& cells, const FieldView& W, const FieldView& C,
+                       const VariableLayout& vars, const GranularModel& model);
 
 // A bin whose alpha rho went negative in a stage (only seen at the sharp
 // edge of a cloud next to a vacuum of that bin, at the 1e-12 level of the
