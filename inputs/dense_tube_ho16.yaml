@@ -4,7 +4,9 @@
 # grains (1470 kg/m^3, e = 0.999, alpha_max 0.65, Johnson-Jackson friction
 # with Fr = 0.1 Pa and alpha_c = 0.5). The driver gas compacts the bed into
 # a packed front near alpha_max and pushes it along the tube; 100 us.
-# 1200 cells (50 um) as the paper and the performance issue use.
+# 1200 cells (50 um) as the paper and the performance issue use, in two
+# blocks (one per thread of two; 100-cell blocks gave the same fields bit
+# for bit, 6 % slower on one core: 10.57 s against 9.89 s).
 # With the dense-packing terms off (granular.dense_packing.dissipation=false
 # granular.dense_packing.modification=false) see tests/regression.
 problem:
@@ -13,7 +15,7 @@ problem:
 mesh:
   dim: 1
   cells: [1200]
-  block_cells: [100]
+  block_cells: [600]
   lower: [0.0]
   upper: [0.06]
 boundary:
