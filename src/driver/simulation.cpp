@@ -446,9 +446,8 @@ void Simulation::advance(double dt) {
                             LinearCombination{out, x, fields_.dU, a, b, c * dt, nc});
     primitives_current_ = false;
     if (granular() && out == fields_.U) {
-      double clipped = 0;
-      Kokkos::parallel_reduce("granular::clip_negative_mass", interior,
-                              ClipNegativeBinMass{fields_.U, layout_, mesh_.geometry()}, clipped);
+      const double clipped = clip_negative_bin_mass("granular::clip_negative_mass", interior_range(mesh_.grid()),
+                                                    fields_.U, layout_, mesh_.geometry());
       clipped_mass_ += kept * Communicator::sum(clipped);
     }
   };

@@ -8,6 +8,7 @@
 
 #include <Kokkos_Core.hpp>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "grainshock/physics/coupling/source_kernel.hpp"
@@ -168,4 +169,53 @@ TEST(ClipNegativeBinMass, OnlyTheMassChangesAndItIsCounted) {
   EXPECT_DOUBLE_EQ(h(0, v.gas_energy(), 0, 0, 0), e_before);
   // The bin with positive mass is untouched.
   for (int c = v.bin_density(0); c < v.bin_density(1); ++c) EXPECT_EQ(h(0, c, 0, 0, 0), before(0, c, 0, 0, 0));
+}
+
+// The solver's clip (rows scanned on the lanes, a row clipped only where it
+// holds a mass that is not >= 0) does what the cell kernel does on every
+// cell: the same state bit for bit and the same clipped mass, with negative
+// masses scattered over rows, bins and the ends of rows, and a NaN (which
+// the cell kernel's test also clips).
+TEST(ClipNegativeBinMass, ByRowsAsTheCellKernel) {
+  grainshock::VariableLayout v;
+  v.dim = 2;
+  v.nbins = 3;
+  grainshock::BlockGrid g;
+  g.dim = 2;
+  g.cells[0] = 19;
+  g.cells[1] = 11;
+  for (int d = 0; d < 2; ++d) g.dx[d] = 0.1 * (d + 1);
+  const grainshock::FieldView U0 = grainshock::make_field("U0", g, v.num_conserved()),
+                              U1 = grainshock::make_field("U1", g, v.num_conserved());
+  auto h = Kokkos::create_mirror(U0);  // a copy (a host view's mirror view is the view itself)
+  for (std::size_t s = 0; s < h.span(); ++s) h.data()[s] = 1.0 + 1e-3 * static_cast<double>(s % 97);
+  const grainshock::CellRange r = grainshock::interior_range(g);
+  const int lo = r.lo[3], hi = r.hi[3] - 1;
+  const int spots[5][3] = {{0, r.lo[2], lo}, {2, r.lo[2] + 3, hi}, {1, r.lo[2] + 3, lo + 7}, {2, r.hi[2] - 1, lo + 1},
+                           {0, r.lo[2] + 5, lo + 9}};
+  for (const auto& s : spots) h(0, v.bin_density(s[0]), 0, s[1], s[2]) = -1e-12 * (1 + s[2]);
+  h(0, v.bin_density(1), 0, r.lo[2] + 8, lo + 4) = std::numeric_limits<double>::quiet_NaN();
+  Kokkos::deep_copy(U0, h);
+  Kokkos::deep_copy(U1, h);
+  const grainshock::BlockGeometry geom = grainshock::make_block_geometry(g);
+  double by_cells = 0;
+  Kokkos::parallel_reduce("test::clip cells", grainshock::cell_policy(r), grainshock::ClipNegativeBinMass{U0, v, geom},
+                          by_cells);
+  const double by_rows = grainshock::clip_negative_bin_mass("test::clip rows", r, U1, v, geom);
+  auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), U0);
+  auto b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), U1);
+  int differ = 0;
+  for (std::size_t s = 0; s < a.span(); ++s) differ += !(a.data()[s] == b.data()[s]);
+  EXPECT_EQ(differ, 0);
+  EXPECT_TRUE(std::isnan(by_cells)) << "the NaN mass is counted";
+  EXPECT_TRUE(std::isnan(by_rows)) << "the NaN mass is counted";
+  EXPECT_EQ(b(0, v.bin_density(1), 0, r.lo[2] + 8, lo + 4), 0.0);
+  h(0, v.bin_density(1), 0, r.lo[2] + 8, lo + 4) = 0.5;  // again without the NaN: the sums agree
+  Kokkos::deep_copy(U0, h);
+  Kokkos::deep_copy(U1, h);
+  by_cells = 0;
+  Kokkos::parallel_reduce("test::clip cells", grainshock::cell_policy(r), grainshock::ClipNegativeBinMass{U0, v, geom},
+                          by_cells);
+  EXPECT_NEAR(grainshock::clip_negative_bin_mass("test::clip rows", r, U1, v, geom), by_cells, 1e-14 * by_cells);
+  EXPECT_GT(by_cells, 0.0);
 }

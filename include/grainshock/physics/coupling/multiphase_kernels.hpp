@@ -136,4 +136,42 @@ struct ClipNegativeBinMass {
   }
 };
 
+// The clip by rows on the host: each bin's row of masses is scanned on the
+// vector lanes for a value that is not >= 0 (negative or NaN, as the cell
+// kernel's test), and only a row that has one is clipped cell by cell. The
+// rows of (b, k) in tasks of kRowsPerTask, as parallel_for_rows.
+struct ClipNegativeBinMassRows {
+  ClipNegativeBinMass cell;
+  int jlo, jhi, ilo, ihi;
+  void operator()(const int b, const int k, const int task, double& clipped) const {
+    const int j_end = jlo + (task + 1) * kRowsPerTask < jhi ? jlo + (task + 1) * kRowsPerTask : jhi;
+    for (int j = jlo + task * kRowsPerTask; j < j_end; ++j) {
+      double bad = 0;
+      for (int l = 0; l < cell.vars.nbins; ++l) {
+        const double* m = row_of(cell.U, b, cell.vars.bin_density(l), k, j);
+#pragma omp simd reduction(+ : bad)
+        for (int i = ilo; i < ihi; ++i) bad += m[i] >= 0.0 ? 0.0 : 1.0;
+      }
+      if (bad > 0.0)
+        for (int i = ilo; i < ihi; ++i) cell(b, k, j, i, clipped);
+    }
+  }
+};
+
+// The clip over `cells`; returns the mass it added (summed in this rank's
+// order: it only reports). Rows on the host, a cell per thread on devices.
+inline double clip_negative_bin_mass(const std::string& name, const CellRange& r, const FieldView& U,
+                                     const VariableLayout& vars, const BlockGeometry& geom) {
+  double clipped = 0;
+  const ClipNegativeBinMass cell{U, vars, geom};
+  if constexpr (kHostCells) {
+    using Tasks = Kokkos::MDRangePolicy<Kokkos::Rank<3, Kokkos::Iterate::Right, Kokkos::Iterate::Right>>;
+    Kokkos::parallel_reduce(name, Tasks({r.lo[0], r.lo[1], 0}, {r.hi[0], r.hi[1], row_tasks(r)}, {1, 1, 1}),
+                            ClipNegativeBinMassRows{cell, r.lo[2], r.hi[2], r.lo[3], r.hi[3]}, clipped);
+  } else {
+    Kokkos::parallel_reduce(name, cell_policy(r), cell, clipped);
+  }
+  return clipped;
+}
+
 }  // namespace grainshock
