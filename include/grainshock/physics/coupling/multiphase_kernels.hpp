@@ -149,7 +149,9 @@ struct ClipNegativeBinMassRows {
       double bad = 0;
       for (int l = 0; l < cell.vars.nbins; ++l) {
         const double* m = row_of(cell.U, b, cell.vars.bin_density(l), k, j);
+#if defined(_OPENMP)
 #pragma omp simd reduction(+ : bad)
+#endif
         for (int i = ilo; i < ihi; ++i) bad += m[i] >= 0.0 ? 0.0 : 1.0;
       }
       if (bad > 0.0)
