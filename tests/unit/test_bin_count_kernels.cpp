@@ -36,11 +36,16 @@ TEST(BinCount, EachCommonCountGetsItsConstantAndOthersTheRunTimeKernel) {
 
 namespace {
 
+gs::VariableLayout layout_of(int dim, int nbins) {
+  gs::VariableLayout vars;
+  vars.dim = dim;
+  vars.nbins = nbins;
+  return vars;
+}
+
 template <int NB>
 void compare_closures(int n, unsigned seed) {
-  gs::VariableLayout vars;
-  vars.dim = 2;
-  vars.nbins = n;
+  const gs::VariableLayout vars = layout_of(2, n);
   gs::GranularModel model;
   model.bins.n = n;
   const double diameters[8] = {5e-6, 40e-6, 120e-6, 400e-6, 10e-6, 80e-6, 15e-6, 200e-6};
@@ -104,9 +109,7 @@ namespace {
 
 template <int NB>
 void expect_closures_independent_of_row_position(unsigned seed) {
-  gs::VariableLayout vars;
-  vars.dim = 2;
-  vars.nbins = NB;
+  const gs::VariableLayout vars = layout_of(2, NB);
   gs::GranularModel model;
   model.bins.n = NB;
   const double diameters[8] = {5e-6, 40e-6, 12e-6, 100e-6, 20e-6, 7e-6, 60e-6, 250e-6};
@@ -220,9 +223,7 @@ gs::BinSet test_bins(int n) {
 
 void compare_primitives(int dim, int n, unsigned seed) {
   const gs::BlockGrid g = test_grid(dim, gs::GeometryKind::Cartesian);
-  gs::VariableLayout vars;
-  vars.dim = dim;
-  vars.nbins = n;
+  const gs::VariableLayout vars = layout_of(dim, n);
   const gs::BinSet bins = test_bins(n);
   const gs::gas::IdealGas eos{};
   std::mt19937 rng(seed);
@@ -252,9 +253,7 @@ void compare_primitives(int dim, int n, unsigned seed) {
 void compare_nonconservative_terms(int dim, int n, gs::GeometryKind kind, unsigned seed) {
   const gs::BlockGrid g = test_grid(dim, kind);
   const gs::BlockGeometry geom = gs::make_block_geometry(g);
-  gs::VariableLayout vars;
-  vars.dim = dim;
-  vars.nbins = n;
+  const gs::VariableLayout vars = layout_of(dim, n);
   std::mt19937 rng(seed);
   gs::FieldView W = gs::make_field("W", g, vars.num_primitive()), C = gs::make_field("C", g, vars.num_closures());
   fill_random(W, rng, 0.0, 0.1);
@@ -282,9 +281,7 @@ void compare_nonconservative_terms(int dim, int n, gs::GeometryKind kind, unsign
 void compare_lift(int dim, int n, unsigned seed) {
   const gs::BlockGrid g = test_grid(dim, gs::GeometryKind::Cartesian);
   const gs::BlockGeometry geom = gs::make_block_geometry(g);
-  gs::VariableLayout vars;
-  vars.dim = dim;
-  vars.nbins = n;
+  const gs::VariableLayout vars = layout_of(dim, n);
   std::mt19937 rng(seed);
   gs::FieldView W = gs::make_field("W", g, vars.num_primitive());
   fill_random(W, rng, -50.0, 50.0);  // velocities of both signs and a real curl
@@ -317,9 +314,7 @@ void compare_lift(int dim, int n, unsigned seed) {
 void compare_signal_rate(int dim, int n, unsigned seed) {
   const gs::BlockGrid g = test_grid(dim, gs::GeometryKind::Cartesian);
   const gs::BlockGeometry geom = gs::make_block_geometry(g);
-  gs::VariableLayout vars;
-  vars.dim = dim;
-  vars.nbins = n;
+  const gs::VariableLayout vars = layout_of(dim, n);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   gs::FieldView W = gs::make_field("W", g, vars.num_primitive()), C = gs::make_field("C", g, vars.num_closures());

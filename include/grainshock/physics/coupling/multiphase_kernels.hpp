@@ -72,11 +72,7 @@ struct GranularClosures {
       e[l] = model.bins.mat[l].restitution;
       alpha_t += alpha[l] > 0.0 ? alpha[l] : 0.0;
     });
-    double alpha_max;
-    if constexpr (NB > 0)
-      alpha_max = granular::yu_standish_max_packing_of<NB>(packing, alpha);
-    else
-      alpha_max = granular::yu_standish_max_packing(packing, alpha, n);
+    const double alpha_max = granular::yu_standish_max_packing<NB>(packing, alpha, n);
     const double e_mix = granular::mixture_restitution(alpha, rho, e, n, model.bins.mat[0].restitution);
     row_of(C, b, vars.closure_alpha_max(), k, j)[i] = alpha_max;
     double c_s = granular::mixture_compaction_speed(alpha, rho, theta, n, e_mix, alpha_max, model.friction);

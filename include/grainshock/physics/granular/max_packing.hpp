@@ -4,7 +4,6 @@
 
 #include <Kokkos_Core.hpp>
 
-#include "grainshock/core/unroll.hpp"
 #include "grainshock/physics/granular/bin_arrays.hpp"
 
 namespace grainshock {
@@ -76,69 +75,43 @@ KOKKOS_INLINE_FUNCTION PackingTable<CAP> make_packing_table(
   return t;
 }
 
-// nbins: the table's count, passed by a kernel that knows it at compile
-// time so that the loops unroll.
-template <int CAP>
-KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
+// nbins: the table's count. NB > 0 fixes it at compile time (nbins is then
+// NB) and unrolls the loops, which a kernel on the vector lanes needs (GCC
+// vectorises no loop nest around the run-time form for 1, 3 or 4 bins);
+// one bin is a^max itself (an empty sum gives den = 1, and a^max <= 1).
+template <int NB = 0, int CAP>
+KOKKOS_FORCEINLINE_FUNCTION double yu_standish_max_packing(
     const PackingTable<CAP>& t, const double* alpha, int nbins) {
-  const int n = nbins < CAP ? nbins : CAP;  // tells the compiler x[] is in bounds
-  const double at = total_solids_fraction(alpha, n);
-  double x[CAP] = {};  // (zeroed: GCC cannot see that j < n <= CAP is set)
-  for (int j = 0; j < n; ++j)
+  if constexpr (NB == 1) {
+    return t.alpha_max[0];
+  } else {
+    const int n = NB > 0 ? NB : nbins < CAP ? nbins : CAP;  // tells the compiler x[] is in bounds
+    double at = 0.0;
+    for_each_bin_of<NB>(n, [&](const int j) { at += detail::nonneg(alpha[j]); });
+    double x[CAP] = {};  // (zeroed: GCC cannot see that j < n <= CAP is set)
     // A quotient, not a product with 1/at: at a denormal trace (2.7e-322 met
     // at the edge of lifted dust) 1/at overflows and 0 * inf gave NaN.
-    x[j] = at > 0.0 ? detail::nonneg(alpha[j]) / at : 0.0;
-  double result = 1.0;
-  bool any = false;
-  // Branch-free (selects, no early exit from the cell's arithmetic).
-  for (int i = 0; i < n; ++i) {
-    double sum = 0.0;
-    for (int j = 0; j < n; ++j) sum += t.coef[i][j] * x[j];
-    const double den = 1.0 - sum;
-    const bool usable = den > 1e-12;  // round-off guard, see above
-    const double bound = t.alpha_max[i] / (usable ? den : 1.0);
-    result = usable ? detail::dmin(result, bound) : result;
-    any = any | usable;
+    for_each_bin_of<NB>(n, [&](const int j) { x[j] = at > 0.0 ? detail::nonneg(alpha[j]) / at : 0.0; });
+    double result = 1.0;
+    bool any = false;
+    // Branch-free (selects, no early exit from the cell's arithmetic).
+    for_each_bin_of<NB>(n, [&](const int i) {
+      double sum = 0.0;
+      for_each_bin_of<NB>(n, [&](const int j) { sum += t.coef[i][j] * x[j]; });
+      const double den = 1.0 - sum;
+      const bool usable = den > 1e-12;  // round-off guard, see above
+      const double bound = t.alpha_max[i] / (usable ? den : 1.0);
+      result = usable ? detail::dmin(result, bound) : result;
+      any = any | usable;
+    });
+    return any ? result : t.fallback;
   }
-  return any ? result : t.fallback;
 }
 
 template <int CAP>
 KOKKOS_INLINE_FUNCTION double yu_standish_max_packing(
     const PackingTable<CAP>& t, const double* alpha) {
   return yu_standish_max_packing(t, alpha, t.n);
-}
-
-// The same for a table of exactly N bins, its loops unrolled: a kernel on
-// the vector lanes needs them gone (GCC vectorises no loop nest around the
-// run-time form for 1, 3 or 4 bins). One bin: a^max itself (an empty sum
-// gives den = 1 and a^max <= 1).
-template <int N>
-KOKKOS_FORCEINLINE_FUNCTION double yu_standish_max_packing_of(const PackingTable<N>& t, const double* alpha) {
-  if constexpr (N == 1) {
-    return t.alpha_max[0];
-  } else {
-    double at = 0.0;
-    GS_UNROLL
-    for (int j = 0; j < N; ++j) at += detail::nonneg(alpha[j]);
-    double x[N];
-    GS_UNROLL
-    for (int j = 0; j < N; ++j) x[j] = at > 0.0 ? detail::nonneg(alpha[j]) / at : 0.0;  // a quotient: see above
-    double result = 1.0;
-    bool any = false;
-    GS_UNROLL
-    for (int i = 0; i < N; ++i) {
-      double sum = 0.0;
-      GS_UNROLL
-      for (int j = 0; j < N; ++j) sum += t.coef[i][j] * x[j];
-      const double den = 1.0 - sum;
-      const bool usable = den > 1e-12;
-      const double bound = t.alpha_max[i] / (usable ? den : 1.0);
-      result = usable ? detail::dmin(result, bound) : result;
-      any = any | usable;
-    }
-    return any ? result : t.fallback;
-  }
 }
 
 // The same from the sizes, for one cell (the table built on the spot).
