@@ -16,5 +16,8 @@
 extern "C" {
 __attribute__((simd("notinbranch"))) double cbrt(double) noexcept;
 __attribute__((simd("notinbranch"))) double pow(double, double) noexcept;
+#if __GLIBC_PREREQ(2, 35)  // libmvec's expm1
+__attribute__((simd("notinbranch"))) double expm1(double) noexcept;
+#endif
 }
 #endif

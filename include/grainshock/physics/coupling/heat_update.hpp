@@ -4,6 +4,8 @@
 
 #include <Kokkos_Core.hpp>
 
+#include "grainshock/core/vector_math.hpp"
+
 #include <cmath>
 
 namespace grainshock {
@@ -22,8 +24,11 @@ KOKKOS_INLINE_FUNCTION double heat_pair_exchange(double E_a, double C_a,
                                                  double E_b, double C_b,
                                                  double h, double dt) {
   const double y = h * dt * (1.0 / C_a + 1.0 / C_b);
-  if (!(y > 0.0)) return 0.0;
-  return (E_a * C_b - E_b * C_a) / (C_a + C_b) * expm1(-y);
+  const bool exchanging = y > 0.0;
+  // expm1 called in every case: a loop on the vector lanes then calls it
+  // for whole vectors.
+  const double decay = expm1(-(exchanging ? y : 0.0));
+  return exchanging ? (E_a * C_b - E_b * C_a) / (C_a + C_b) * decay : 0.0;
 }
 
 }  // namespace coupling

@@ -12,6 +12,8 @@
 
 #include <Kokkos_Core.hpp>
 
+#include "grainshock/core/vector_math.hpp"
+
 #include <cmath>
 
 namespace grainshock {
@@ -25,9 +27,10 @@ namespace coupling {
 KOKKOS_INLINE_FUNCTION double pte_viscous_loss_fraction(double K,
                                                         double alpha_rho,
                                                         double dt) {
+  // expm1 called whatever a is (a = 0 gives 0, as NaN or a < 0 must):
+  // a loop on the vector lanes then calls it for whole vectors.
   const double a = 2.0 * K * dt / alpha_rho;
-  if (!(a > 0.0)) return 0.0;
-  return -expm1(-a);
+  return -expm1(-(a > 0.0 ? a : 0.0));
 }
 
 // Corrected 4.43: Theta* = Theta0 exp(-2 K dt/(alpha rho)).
@@ -46,8 +49,10 @@ KOKKOS_INLINE_FUNCTION double pte_slip_update(double theta, double xi_slip,
                                               double alpha_rho, double dt) {
   const double t = theta > 0.0 ? theta : 0.0;
   const double g = xi_slip * dt / alpha_rho;
-  if (!(g > 0.0)) return t;
-  return pow(g + t * sqrt(t), 2.0 / 3.0);
+  const bool producing = g > 0.0;
+  // pow called in every case, as expm1 above.
+  const double grown = pow(producing ? g + t * sqrt(t) : 1.0, 2.0 / 3.0);
+  return producing ? grown : t;
 }
 
 // 4.45's last factor: the mean of |dv|^2 over the drag sub-step of length

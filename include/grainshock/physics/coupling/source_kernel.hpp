@@ -14,6 +14,7 @@
 #include "grainshock/physics/coupling/cell_state.hpp"
 #include "grainshock/physics/coupling/mixture_state.hpp"
 #include "grainshock/physics/coupling/multiphase_kernels.hpp"
+#include "grainshock/physics/coupling/source_half_of_masses.hpp"
 #include "grainshock/physics/coupling/source_terms.hpp"
 #include "grainshock/physics/gas/species_set.hpp"
 #include "grainshock/state/fields.hpp"
@@ -66,7 +67,8 @@ struct GranularSources {
   // coefficients of the first sub-step (K_gm and h_m, with their pow) of
   // kLaneChunk cells on the vector lanes, every cell of the chunk on a lane
   // (as in VectorisedWholeRows: libmvec's pow must not meet libm's in one
-  // run), then the integration cell by cell.
+  // run), then the integration: on the lanes too (integrate_on_lanes) with
+  // PTE and gas-bin drag on and the coupled drag, else cell by cell.
   void chunk(const int b, const int k, const int j, const int i0, const int ihi) const {
     bool materials = true;  // as a deck's: what the lanes take for granted
     for (int l = 0; l < NB; ++l)
@@ -114,6 +116,16 @@ struct GranularSources {
     } else {
       lane_coefficients<DIM>(gas_mass, gas_momentum, bin_mass, bin_momentum, mat, i0, last, K_gm, h, voidage);
     }
+    const coupling::SourceSwitches& sw = model.switches;
+    if (sw.pte && sw.drag && sw.drag_scheme == coupling::DragScheme::Coupled && dt > 0.0) {
+      // Without a bin the half step changes nothing.
+      if (!bins_present) return;
+      if (pte_first)
+        integrate_on_lanes<DIM, true>(b, k, j, i0, n, mat, K_gm, h, voidage);
+      else
+        integrate_on_lanes<DIM, false>(b, k, j, i0, n, mat, K_gm, h, voidage);
+      return;
+    }
     for (int lane = 0; lane < n; ++lane) {
       const int i = i0 + lane;
       MixtureCellOf<NB> c;
@@ -127,6 +139,59 @@ struct GranularSources {
       }
       coupling::sources_half_update(c, coef, model.bins.mat, eos, model.transport, model.switches, dt, pte_first);
       store_cell(b, k, j, i, c);
+    }
+  }
+
+  // The half step of the cells i0 .. i0 + n - 1 on the vector lanes
+  // (coupling/source_half_of_masses.hpp), with the lanes' coefficients; the
+  // lanes past the row's end repeat its last cell, and are not stored.
+  template <int DIM, bool PTE_FIRST>
+  void integrate_on_lanes(const int b, const int k, const int j, const int i0, const int n,
+                          const BinMaterial (&mat)[NB], const double (&K_gm)[NB][kLaneChunk],
+                          const double (&h)[NB][kLaneChunk], const double (&voidage)[kLaneChunk]) const {
+    const coupling::SourceSwitches& sw = model.switches;
+    const coupling::SourceLaneParameters prm{dt,
+                                             dt,
+                                             sw.bin_drag ? 1.0 : 0.0,
+                                             sw.rdf == granular::RdfModel::CarnahanStarling ? 1.0 : 0.0,
+                                             model.transport.viscosity,
+                                             coupling::gas_cv(eos)};
+    const auto row = [&](int var) { return &U(b, var, k, j, 0); };
+    double *gas_mass = row(vars.gas_density()), *gas_energy = row(vars.gas_energy()), *gas_momentum[DIM];
+    double *bin_mass[NB], *bin_momentum[NB][DIM], *bin_pte[NB], *bin_internal[NB];
+    for (int d = 0; d < DIM; ++d) gas_momentum[d] = row(vars.gas_momentum(d));
+    for (int l = 0; l < NB; ++l) {
+      bin_mass[l] = row(vars.bin_density(l));
+      bin_pte[l] = row(vars.bin_pte(l));
+      bin_internal[l] = row(vars.bin_internal(l));
+      for (int d = 0; d < DIM; ++d) bin_momentum[l][d] = row(vars.bin_momentum(l, d));
+    }
+    coupling::SourceCellsOfMasses<NB, DIM, kLaneChunk> cells;
+    const int last = i0 + n - 1;
+    for (int lane = 0; lane < kLaneChunk; ++lane) {
+      const int i = i0 + lane < last ? i0 + lane : last;
+      cells.m_g[lane] = gas_mass[i];
+      cells.E_g[lane] = gas_energy[i];
+      for (int d = 0; d < DIM; ++d) cells.p_g[d][lane] = gas_momentum[d][i];
+      for (int l = 0; l < NB; ++l) {
+        cells.m[l][lane] = bin_mass[l][i];
+        cells.pte[l][lane] = bin_pte[l][i];
+        cells.e[l][lane] = bin_internal[l][i];
+        for (int d = 0; d < DIM; ++d) cells.p[l][d][lane] = bin_momentum[l][d][i];
+      }
+    }
+    GS_VECTOR_LOOP
+    for (int lane = 0; lane < kLaneChunk; ++lane)
+      cells.template update<PTE_FIRST>(lane, K_gm, h, voidage, mat, prm);
+    for (int lane = 0; lane < n; ++lane) {
+      const int i = i0 + lane;
+      gas_energy[i] = cells.E_g[lane];
+      for (int d = 0; d < DIM; ++d) gas_momentum[d][i] = cells.p_g[d][lane];
+      for (int l = 0; l < NB; ++l) {
+        bin_pte[l][i] = cells.pte[l][lane];
+        bin_internal[l][i] = cells.e[l][lane];
+        for (int d = 0; d < DIM; ++d) bin_momentum[l][d][i] = cells.p[l][d][lane];
+      }
     }
   }
 
