@@ -34,6 +34,7 @@ add_library(grainshock_lib STATIC
   parallel/communicator.cpp
   physics/bin_face_flux.cpp
   physics/mixture_cell_kernels.cpp
+  physics/source_kernels.cpp
   problems/initial_conditions.cpp
   state/fields.cpp
 )

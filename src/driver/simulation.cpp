@@ -484,17 +484,8 @@ void Simulation::advance(double dt) {
 // Half a step of sources before the transport step and half after, in
 // mirrored order (S_Theta S_qD | H | S_qD S_Theta): symmetric Strang splitting.
 void Simulation::apply_sources(double dt, bool before_transport) {
-  with_bin_count(layout_.nbins, [&](auto nb) {
-    constexpr int NB = decltype(nb)::value;
-    const GranularSources<NB> sources{fields_.U, layout_, config_.eos, config_.species, sources_, dt, before_transport};
-    if constexpr (NB > 0) {
-      if (!layout_.multigas()) {
-        parallel_for_row_chunks("granular::sources", interior_range(mesh_.grid()), sources);
-        return;
-      }
-    }
-    Kokkos::parallel_for("granular::sources", interior_cells(mesh_.grid()), sources);
-  });
+  granular_sources("granular::sources", interior_range(mesh_.grid()), fields_.U, layout_, config_.eos, config_.species,
+                   sources_, dt, before_transport);
   primitives_current_ = false;
 }
 

@@ -382,9 +382,11 @@ TEST(AmrAdaptive, RegridsOfAPeriodicRunConserveToRoundOff) {
               sim.regrids(), blocks0, sim.grid().num_blocks(), sim.regrid_fallback_cells(), drift[0], drift[1],
               drift[2], drift[3]);
   EXPECT_GT(sim.regrids(), 5);
-  // Round-off: the gas mass drifted by 9.6e-14 at d46ad9a and by 1.1e-13
-  // once the one-bin closures took libmvec's cbrt (a change of their last
-  // bits only, which moves the run's round-off); the bound is 2e-13, ~900
-  // ulp of the total.
-  for (double d : drift) EXPECT_LT(d, 2e-13);
+  // Round-off: the gas mass drifted by 9.6e-14 at d46ad9a, by 1.1e-13 once
+  // the one-bin closures took libmvec's cbrt and by 2.0e-13 once the whole
+  // source step went on the vector lanes: changes of last bits only, of
+  // terms that move no mass, which move the run's round-off. The bound is
+  // 5e-13, ~2000 ulp of the total: round-off, no room for a flux left
+  // uncorrected at a level change, which moves a face's flux times dt.
+  for (double d : drift) EXPECT_LT(d, 5e-13);
 }

@@ -7,6 +7,7 @@
 // the frozen state and the drag system to the run's bins.
 #include <Kokkos_Core.hpp>
 #include <algorithm>
+#include <string>
 
 #include "grainshock/core/unroll.hpp"
 #include "grainshock/mesh/cell_policy.hpp"
@@ -273,5 +274,10 @@ struct GranularSources {
     transport.cp = 0.0;  // from the cell's gamma and R
   }
 };
+
+// One half of the Strang-split sources on `cells` (src/physics/source_kernels.cpp).
+void granular_sources(const std::string& name, const CellRange& cells, const FieldView& U, const VariableLayout& vars,
+                      const gas::IdealGas& eos, const gas::SpeciesSet& species, const SourceModel& model, double dt,
+                      bool before_transport);
 
 }  // namespace grainshock
