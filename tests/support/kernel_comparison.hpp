@@ -5,6 +5,7 @@
 #include <Kokkos_Core.hpp>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "grainshock/mesh/block_grid.hpp"
 #include "grainshock/mesh/cell_policy.hpp"
@@ -81,6 +82,33 @@ inline double worst_component_difference(const FieldView& a, const FieldView& b,
       const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
       const double rel =
           std::isfinite(x) && std::isfinite(y) ? std::fabs(x - y) / std::fmax(std::fabs(y), 1e-300) : INFINITY;
+      if (rel > worst) {
+        worst = rel;
+        where = "component " + std::to_string(c) + " cell (" + std::to_string(blk) + "," + std::to_string(k) +
+                "," + std::to_string(j) + "," + std::to_string(i) + ")";
+      }
+    }
+  });
+  return worst;
+}
+
+// As worst_component_difference, relative to each component's largest
+// magnitude over the range instead of the cell's own value: for kernels
+// whose rounding differs (vector math, contraction) and whose results can
+// cancel to far below their terms in a cell.
+inline double worst_difference_of_component_scale(const FieldView& a, const FieldView& b, int ncomp,
+                                                  const CellRange& r, std::string& where) {
+  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+  std::vector<double> scale(ncomp, 1e-300);
+  for_each_cell_in(r, [&](int blk, int k, int j, int i) {
+    for (int c = 0; c < ncomp; ++c) scale[c] = std::fmax(scale[c], std::fabs(hb(blk, c, k, j, i)));
+  });
+  double worst = 0;
+  for_each_cell_in(r, [&](int blk, int k, int j, int i) {
+    for (int c = 0; c < ncomp; ++c) {
+      const double x = ha(blk, c, k, j, i), y = hb(blk, c, k, j, i);
+      const double rel = std::isfinite(x) && std::isfinite(y) ? std::fabs(x - y) / scale[c] : INFINITY;
       if (rel > worst) {
         worst = rel;
         where = "component " + std::to_string(c) + " cell (" + std::to_string(blk) + "," + std::to_string(k) +

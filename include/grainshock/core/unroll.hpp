@@ -15,3 +15,14 @@
 #else
 #define GS_UNROLL
 #endif
+
+// GS_FLATTEN on a function that holds a vector loop: every call inside it
+// is inlined, however large the translation unit (GCC's inliner otherwise
+// gives up on some small helpers in a unit of many instances, and a call
+// left in the loop's body stops its vectorisation: the sources' lanes in
+// src/physics/source_kernels.cpp, 26 of their 48 loops). Host GCC only.
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && !defined(__HIPCC__)
+#define GS_FLATTEN __attribute__((flatten))
+#else
+#define GS_FLATTEN
+#endif

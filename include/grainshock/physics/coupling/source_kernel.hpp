@@ -147,7 +147,7 @@ struct GranularSources {
   // (coupling/source_half_of_masses.hpp), with the lanes' coefficients; the
   // lanes past the row's end repeat its last cell, and are not stored.
   template <int DIM, bool PTE_FIRST>
-  void integrate_on_lanes(const int b, const int k, const int j, const int i0, const int n,
+  GS_FLATTEN void integrate_on_lanes(const int b, const int k, const int j, const int i0, const int n,
                           const BinMaterial (&mat)[NB], const double (&K_gm)[NB][kLaneChunk],
                           const double (&h)[NB][kLaneChunk], const double (&voidage)[kLaneChunk]) const {
     const coupling::SourceSwitches& sw = model.switches;
