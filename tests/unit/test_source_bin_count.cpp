@@ -98,6 +98,8 @@ const Options kOptions[] = {
     {"default", [](gs::SourceModel&) {}},
     {"pairwise drag", [](gs::SourceModel& m) { m.switches.drag_scheme = gs::coupling::DragScheme::PairwiseSequential; }},
     {"no heat transfer", [](gs::SourceModel& m) { m.switches.heat_transfer = false; }},
+    {"no gas-bin drag", [](gs::SourceModel& m) { m.switches.drag = false; }},
+    {"no bin-bin drag", [](gs::SourceModel& m) { m.switches.bin_drag = false; }},
     {"zero granular temperature", [](gs::SourceModel& m) { m.switches.pte = false; }},
     {"Carnahan-Starling", [](gs::SourceModel& m) { m.switches.rdf = gs::granular::RdfModel::CarnahanStarling; }},
 };

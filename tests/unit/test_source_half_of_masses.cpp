@@ -4,7 +4,7 @@
 // states where the cell kernel branches and the lanes select: no gas, the
 // slip draw capped by the gas energy, a gas without internal energy (no
 // heat exchange), every bin absent, an absent bin with garbage in its PTE,
-// a lone phase. SourceBinCount compares the two on random rows; these are
+// a lone phase; with each switch of the source terms off in turn. SourceBinCount compares the two on random rows; these are
 // the corners a random fill does not reach. Both sides do the same
 // arithmetic, so they agree to rounding (1e-13 of each quantity's scale).
 #include <gtest/gtest.h>
@@ -65,11 +65,31 @@ gs::MixtureCellOf<NB> cell_of(const cp::SourceCellOfMasses<NB, DIM>& s) {
   return c;
 }
 
+struct Switches {
+  const char* name;
+  cp::SourceSwitches sw;
+};
+
+cp::SourceSwitches switched(void (*f)(cp::SourceSwitches&)) {
+  cp::SourceSwitches sw;
+  f(sw);
+  return sw;
+}
+
+const Switches kSwitches[] = {
+    {"every term", cp::SourceSwitches{}},
+    {"no gas-bin drag", switched([](cp::SourceSwitches& s) { s.drag = false; })},
+    {"no bin-bin drag", switched([](cp::SourceSwitches& s) { s.bin_drag = false; })},
+    {"no heat transfer", switched([](cp::SourceSwitches& s) { s.heat_transfer = false; })},
+    {"zero granular temperature", switched([](cp::SourceSwitches& s) { s.pte = false; })},
+    {"Carnahan-Starling", switched([](cp::SourceSwitches& s) { s.rdf = gs::granular::RdfModel::CarnahanStarling; })},
+};
+
 template <bool PTE_FIRST>
-void expect_lanes_match_cell_kernel(const Corner& k) {
+void expect_lanes_match_cell_kernel(const Corner& k, const Switches& option) {
   const gs::gas::IdealGas eos;
   const cp::GasTransport tr;
-  const cp::SourceSwitches sw;
+  const cp::SourceSwitches& sw = option.sw;
   const double pr13 = cp::gas_prandtl_cbrt(tr, eos);
   cp::SourceCellOfMasses<NB, DIM> lanes = masses_of(k);
   gs::MixtureCellOf<NB> cell = cell_of(lanes);
@@ -77,12 +97,13 @@ void expect_lanes_match_cell_kernel(const Corner& k) {
   double K[NB], h[NB], voidage;
   cp::gas_bin_coefficients_of_masses<NB, DIM>(lanes.m_g, lanes.p_g, lanes.m, lanes.p, materials, tr, sw, pr13, K, h,
                                                voidage);
-  const cp::SourceLaneParameters prm{k.dt, k.dt, 1.0, 0.0, tr.viscosity, cp::gas_cv(eos)};
+  const cp::SourceLaneParameters prm = cp::lane_parameters_of(sw, tr, eos, k.dt);
   cp::sources_half_update_of_masses<NB, DIM, PTE_FIRST>(lanes, K, h, voidage, materials, prm);
   cp::integrate_sources_half(cell, materials, eos, tr, sw, DIM, k.dt, PTE_FIRST, pr13);
 
   const gs::MixtureCellOf<NB> got = cell_of(lanes);
-  const std::string what = std::string(k.name) + (PTE_FIRST ? ", before transport" : ", after transport");
+  const std::string what =
+      std::string(k.name) + ", " + option.name + (PTE_FIRST ? ", before transport" : ", after transport");
   const auto expect_close = [&](double a, double b, double scale, const std::string& q) {
     if (std::isnan(b)) {
       EXPECT_TRUE(std::isnan(a)) << what << ": " << q;
@@ -115,11 +136,13 @@ const Corner kCorners[] = {
 };
 
 TEST(SourceHalfOfMasses, MatchesTheCellKernelBeforeTransport) {
-  for (const Corner& k : kCorners) expect_lanes_match_cell_kernel<true>(k);
+  for (const Switches& option : kSwitches)
+    for (const Corner& k : kCorners) expect_lanes_match_cell_kernel<true>(k, option);
 }
 
 TEST(SourceHalfOfMasses, MatchesTheCellKernelAfterTransport) {
-  for (const Corner& k : kCorners) expect_lanes_match_cell_kernel<false>(k);
+  for (const Switches& option : kSwitches)
+    for (const Corner& k : kCorners) expect_lanes_match_cell_kernel<false>(k, option);
 }
 
 // The corners do reach the branches they are named for (else the two could

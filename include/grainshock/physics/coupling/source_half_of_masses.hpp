@@ -18,6 +18,8 @@
 // with one bin, which it then cannot vectorise.)
 #include <Kokkos_Core.hpp>
 
+#include <cfloat>
+
 #include "grainshock/core/unroll.hpp"
 #include "grainshock/physics/coupling/source_terms.hpp"
 
@@ -31,16 +33,36 @@ struct SourceCellOfMasses {
   double m[NB], p[NB][DIM], pte[NB], e[NB];
 };
 
-// What the half step takes as given: the bin-bin drag's switch as a factor
-// (1 on, 0 off) and Lebowitz's or Carnahan-Starling's g0 as a weight, so
-// that a loop over cells tests nothing that is the same in every cell.
+// What the half step takes as given: the switches as factors (1 on, 0 off)
+// and Lebowitz's or Carnahan-Starling's g0 as a weight, so that a loop over
+// cells tests nothing that is the same in every cell (GCC 12 vectorises no
+// select on a loop invariant).
 struct SourceLaneParameters {
   double dt;
   double dt_drag_for_slip;  // before transport: dt with drag on, else 0
+  double gas_drag_factor;   // sw.drag
   double bin_drag_factor;   // sw.bin_drag
   double carnahan_starling_weight;
   double mu_g, cv_g;
+  // sw.pte as a factor (1 on, 0 off: the zero-granular-temperature variant,
+  // where every bin's PTE goes to its internal energy where S_Theta would
+  // act and nothing produces it; then every term below acts on no PTE and
+  // no slip and gives exactly 0). A factor, not a test: GCC 12 vectorises
+  // no select on a loop invariant.
+  double pte_factor;
 };
+
+inline SourceLaneParameters lane_parameters_of(const SourceSwitches& sw, const GasTransport& tr,
+                                               const IdealGas& eos, double dt) {
+  return {dt,
+          sw.drag ? dt : 0.0,
+          sw.drag ? 1.0 : 0.0,
+          sw.bin_drag ? 1.0 : 0.0,
+          sw.rdf == granular::RdfModel::CarnahanStarling ? 1.0 : 0.0,
+          tr.viscosity,
+          gas_cv(eos),
+          sw.pte ? 1.0 : 0.0};
+}
 
 // sw.rdf's g0_lm from the frozen sums: both radial_distribution.hpp forms,
 // weighted 0 or 1, so the chosen one exactly.
@@ -114,7 +136,12 @@ KOKKOS_FORCEINLINE_FUNCTION void pte_update_of_masses(SourceCellOfMasses<NB, DIM
   for (int l = 0; l < NB; ++l) {
     const bool present = f.present[l];
     const double ar = present ? c.m[l] : 1.0;
-    const double pte_in = c.pte[l];
+    // (An absent bin's PTE that is not finite stays so with PTE off, where
+    // the kernel zeroes it: garbage either way.)
+    const double pte_raw = c.pte[l];
+    const double pte_finite = granular::detail::dabs(pte_raw) <= DBL_MAX ? pte_raw : 0.0;
+    c.e[l] += pte_finite * (1.0 - prm.pte_factor);
+    const double pte_in = pte_finite * prm.pte_factor + (pte_raw - pte_finite) * prm.pte_factor;
     const bool repair = present & !(pte_in >= 0.0);
     c.e[l] = (repair & (pte_in < 0.0)) ? c.e[l] + pte_in : c.e[l];
     c.pte[l] = repair ? 0.0 : pte_in;
@@ -129,7 +156,7 @@ KOKKOS_FORCEINLINE_FUNCTION void pte_update_of_masses(SourceCellOfMasses<NB, DIM
     const double m_g = f.gas ? c.m_g : 1.0;
     const double xi_gas = granular::pte_slip_coefficient(f.alpha[l], prm.mu_g, slip, g0_own[l], d, mat[l].density) *
                           slip_mean_square_factor(K, 1.0 / m_g + 1.0 / ar, dt_drag);
-    const double xi = (f.gas & present) ? xi_gas : 0.0;
+    const double xi = ((f.gas & present) ? xi_gas : 0.0) * prm.pte_factor;
     const double e_visc = pte0 * pte_viscous_loss_fraction(K, ar, dt);
     pte1[l] = pte0 - e_visc;
     const double th2 = pte_slip_update(pte1[l] / (1.5 * ar), xi, ar, dt);
@@ -172,7 +199,9 @@ KOKKOS_FORCEINLINE_FUNCTION void drag_update_of_masses(SourceCellOfMasses<NB, DI
                                                        const FrozenOfMasses<NB, DIM>& f, const double (&K_gm)[NB],
                                                        const BinMaterial* mat, const SourceLaneParameters& prm) {
   constexpr int N = NB + 1;
-  const bool gas_in = f.gas;  // the gas-bin drag is on (the caller's choice of path)
+  // The gas is a node whenever there is gas; with its drag off it has no
+  // weight (the kernel leaves it out: see the file's head).
+  const bool gas_in = f.gas;
   double m[N], w[N][N], b[N][DIM], p_old_sum[DIM];
   m[0] = gas_in ? c.m_g : 1.0;
   GS_UNROLL
@@ -187,7 +216,7 @@ KOKKOS_FORCEINLINE_FUNCTION void drag_update_of_masses(SourceCellOfMasses<NB, DI
   for (int i = 0; i < N; ++i) w[i][i] = 0.0;
   GS_UNROLL
   for (int l = 0; l < NB; ++l) {
-    const double w_gl = (gas_in & f.present[l]) ? exchange_weight(K_gm[l], prm.dt) : 0.0;
+    const double w_gl = (gas_in & f.present[l]) ? exchange_weight(K_gm[l] * prm.gas_drag_factor, prm.dt) : 0.0;
     w[0][l + 1] = w[l + 1][0] = w_gl;
   }
   // Pairs l < q as a square of fixed count: GCC leaves a triangle's
@@ -331,7 +360,7 @@ KOKKOS_FORCEINLINE_FUNCTION void heat_update_of_masses(SourceCellOfMasses<NB, DI
 
 // sources_half_update on the cell c, with the coefficients K_gm, h and the
 // voidage factor of its incoming state (gas_bin_coefficients_of_masses).
-// sw.pte and sw.drag on, and the coupled drag (the caller's choice of path).
+// With the coupled drag (the caller's choice of path).
 template <int NB, int DIM, bool PTE_FIRST>
 KOKKOS_FORCEINLINE_FUNCTION void sources_half_update_of_masses(SourceCellOfMasses<NB, DIM>& c, double (&K_gm)[NB],
                                                                const double (&h)[NB], double voidage_factor,

@@ -69,7 +69,7 @@ struct GranularSources {
   // kLaneChunk cells on the vector lanes, every cell of the chunk on a lane
   // (as in VectorisedWholeRows: libmvec's pow must not meet libm's in one
   // run), then the integration: on the lanes too (integrate_on_lanes) with
-  // PTE and gas-bin drag on and the coupled drag, else cell by cell.
+  // the coupled drag, else (pairwise drag) cell by cell.
   void chunk(const int b, const int k, const int j, const int i0, const int ihi) const {
     bool materials = true;  // as a deck's: what the lanes take for granted
     for (int l = 0; l < NB; ++l)
@@ -118,9 +118,10 @@ struct GranularSources {
       lane_coefficients<DIM>(gas_mass, gas_momentum, bin_mass, bin_momentum, mat, i0, last, K_gm, h, voidage);
     }
     const coupling::SourceSwitches& sw = model.switches;
-    if (sw.pte && sw.drag && sw.drag_scheme == coupling::DragScheme::Coupled && dt > 0.0) {
-      // Without a bin the half step changes nothing.
-      if (!bins_present) return;
+    if (sw.drag_scheme == coupling::DragScheme::Coupled && dt > 0.0) {
+      // Without a bin the half step changes nothing (with PTE off it still
+      // moves an absent bin's PTE to its internal energy).
+      if (!bins_present && sw.pte) return;
       if (pte_first)
         integrate_on_lanes<DIM, true>(b, k, j, i0, n, mat, K_gm, h, voidage);
       else
@@ -150,13 +151,7 @@ struct GranularSources {
   GS_FLATTEN void integrate_on_lanes(const int b, const int k, const int j, const int i0, const int n,
                           const BinMaterial (&mat)[NB], const double (&K_gm)[NB][kLaneChunk],
                           const double (&h)[NB][kLaneChunk], const double (&voidage)[kLaneChunk]) const {
-    const coupling::SourceSwitches& sw = model.switches;
-    const coupling::SourceLaneParameters prm{dt,
-                                             dt,
-                                             sw.bin_drag ? 1.0 : 0.0,
-                                             sw.rdf == granular::RdfModel::CarnahanStarling ? 1.0 : 0.0,
-                                             model.transport.viscosity,
-                                             coupling::gas_cv(eos)};
+    const coupling::SourceLaneParameters prm = coupling::lane_parameters_of(model.switches, model.transport, eos, dt);
     const auto row = [&](int var) { return &U(b, var, k, j, 0); };
     double *gas_mass = row(vars.gas_density()), *gas_energy = row(vars.gas_energy()), *gas_momentum[DIM];
     double *bin_mass[NB], *bin_momentum[NB][DIM], *bin_pte[NB], *bin_internal[NB];
