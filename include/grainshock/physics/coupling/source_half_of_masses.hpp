@@ -1,21 +1,21 @@
 #pragma once
 // One Strang half of the sources (sources_half_update in source_terms.hpp)
-// on a cell held in scalars, with NB bins and DIM fixed, one gas and the
-// coupled drag: what the host's source rows put on the vector lanes, one
-// cell per lane. Every test that sends the cell kernel one way or another
-// (a bin absent, no gas, a negative PTE, the slip guard, the heat
-// exchange's stop without gas internal energy) is a select here, and the
-// drag system always has the gas and all NB bins as nodes, an absent one
-// with no weight: the elimination then adds exact zeros where the cell
-// kernel skips, so the arithmetic is the cell kernel's, in its order
-// (SourceBinCount tests the two against each other), but for libmvec's
-// pow and expm1 in place of libm's, and a cell where no pair exchanges:
-// the kernel leaves its momenta, here they go through the solve, which
-// gives each m (p/m), within an ulp (a lone node's exactly, as the
-// momentum residual goes back to the heaviest node), and the kinetic
-// energy of that ulp is the gas's as any other. (A test of "some pair
-// exchanges", a sum of selects, is what GCC folds into a select of tests
-// with one bin, which it then cannot vectorise.)
+// on a cell held in scalars, NB bins and DIM fixed, one gas, the coupled
+// drag: what the host's source rows put on the vector lanes, one cell per
+// lane.
+// - Every test that sends the cell kernel one way or another (a bin absent,
+//   no gas, a negative PTE, the slip guard, the heat exchange's stop without
+//   gas internal energy) is a select here.
+// - The drag system always has the gas and all NB bins as nodes, an absent
+//   one with no weight: the elimination adds exact zeros where the cell
+//   kernel skips.
+// So the arithmetic is the cell kernel's, in its order (SourceBinCount and
+// SourceHalfOfMasses test the two against each other), but for libmvec's
+// pow and expm1 and one case: where no pair exchanges, the kernel leaves
+// the momenta, and here they go through the solve, which gives each
+// m (p/m) within an ulp (a lone node's exactly: the momentum residual goes
+// back to the heaviest node). A test of "some pair exchanges" is what GCC
+// cannot vectorise with one bin (see drag_update_of_masses).
 #include <Kokkos_Core.hpp>
 
 #include <cfloat>
@@ -44,11 +44,9 @@ struct SourceLaneParameters {
   double bin_drag_factor;   // sw.bin_drag
   double carnahan_starling_weight;
   double mu_g, cv_g;
-  // sw.pte as a factor (1 on, 0 off: the zero-granular-temperature variant,
-  // where every bin's PTE goes to its internal energy where S_Theta would
-  // act and nothing produces it; then every term below acts on no PTE and
-  // no slip and gives exactly 0). A factor, not a test: GCC 12 vectorises
-  // no select on a loop invariant.
+  // sw.pte. Off (the zero-granular-temperature variant) every bin's PTE
+  // goes to its internal energy where S_Theta would act, and every S_Theta
+  // term then acts on no PTE and no slip and gives exactly 0.
   double pte_factor;
 };
 
@@ -309,6 +307,9 @@ KOKKOS_FORCEINLINE_FUNCTION void drag_update_of_masses(SourceCellOfMasses<NB, DI
     for (int d = 0; d < DIM; ++d) p_new[i][d] += heaviest == double(i) ? p_old_sum[d] - p_new_sum[d] : 0.0;
   }
   // Write back; 4.41: the gas pays for the kinetic energy the bins gain.
+  // Whether or not some pair exchanged: with one bin that test is a
+  // weight's select compared with 0, which GCC folds into a select of
+  // tests and then does not vectorise (the file's head says what it costs).
   double dke_bins = 0.0;
   GS_UNROLL
   for (int l = 0; l < NB; ++l) {
