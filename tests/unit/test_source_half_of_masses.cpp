@@ -126,7 +126,7 @@ void expect_lanes_match_cell_kernel(const Corner& k, const Switches& option) {
 
 const Corner kCorners[] = {
     {"no gas", 0.0, {0, 0}, 0.0, {0.2, 0.25}, {{30, 5}, {-20, 0}}, {4, 9}, {3e5, 4e5}, 1e-6},
-    {"slip draw capped", 1e-3, {300, 0}, 2.0, {0.3, 0.2}, {{0, 0}, {-50, 10}}, {0, 1e-3}, {3e5, 4e5}, 1e-3},
+    {"slip draw capped", 1e-3, {300, 0}, 0.5, {1e-3, 1e-3}, {{0, 0}, {-50, 10}}, {0, 0}, {300, 400}, 1e-3},
     {"no gas internal energy", 1.0, {200, 0}, -1.0, {0.1, 0.05}, {{0, 0}, {150, 0}}, {2, 2}, {2e5, 2e5}, 1e-6},
     {"every bin absent", 1.2, {100, -40}, 2.5e5, {0.0, 0.0}, {{0, 0}, {0, 0}}, {0, 0}, {0, 0}, 1e-6},
     {"absent bin with a negative PTE", 1.2, {100, 0}, 2.5e5, {0.1, 1e-14}, {{20, 0}, {70, 3}}, {3, -5e3}, {2e5, 7.0},
@@ -151,33 +151,34 @@ TEST(SourceHalfOfMasses, TheCornersReachTheirBranches) {
   const gs::gas::IdealGas eos;
   const cp::GasTransport tr;
   const cp::SourceSwitches sw;
-  const auto after = [&](const Corner& k) {
+  const auto after = [&](const Corner& k, const cp::SourceSwitches& switches) {
     gs::MixtureCellOf<NB> c = cell_of(masses_of(k));
-    cp::integrate_sources_half(c, materials, eos, tr, sw, DIM, k.dt, true);
+    cp::integrate_sources_half(c, materials, eos, tr, switches, DIM, k.dt, true);
     return c;
   };
-  // Slip draw capped: the gas gives at most kSlipGasEnergyFraction of its
-  // internal energy (plus the viscous damping it receives).
+  // Slip draw capped: with no PTE to damp and no heat exchange, the bins
+  // gain exactly kSlipGasEnergyFraction of the gas internal energy.
   {
     const Corner& k = kCorners[1];
-    const gs::MixtureCellOf<NB> c = after(k);
-    const double pte_gain = c.bin[0].pte + c.bin[0].internal + c.bin[1].pte + c.bin[1].internal -
-                            (k.e[0] + k.e[1] + 1.5 * k.alpha[1] * materials[1].density * k.theta[1]);
-    EXPECT_GT(pte_gain, 0.5 * cp::kSlipGasEnergyFraction * k.e_g);
+    cp::SourceSwitches no_heat = sw;
+    no_heat.heat_transfer = false;
+    const gs::MixtureCellOf<NB> c = after(k, no_heat);
+    const double gain = c.bin[0].pte + c.bin[0].internal + c.bin[1].pte + c.bin[1].internal - (k.e[0] + k.e[1]);
+    EXPECT_NEAR(gain, cp::kSlipGasEnergyFraction * k.e_g, 1e-9 * k.e_g);
   }
   // Every bin absent: nothing changes.
   {
     const Corner& k = kCorners[3];
     const cp::SourceCellOfMasses<NB, DIM> s = masses_of(k);
-    const gs::MixtureCellOf<NB> c = after(k);
+    const gs::MixtureCellOf<NB> c = after(k, sw);
     EXPECT_EQ(c.gas.energy, s.E_g);
     EXPECT_EQ(c.gas.momentum[0], s.p_g[0]);
   }
   // The absent bin keeps its negative PTE (only a present one is repaired).
-  EXPECT_EQ(after(kCorners[4]).bin[1].pte, masses_of(kCorners[4]).pte[1]);
+  EXPECT_EQ(after(kCorners[4], sw).bin[1].pte, masses_of(kCorners[4]).pte[1]);
   // No gas: the bins still exchange momentum with each other.
   {
-    const gs::MixtureCellOf<NB> c = after(kCorners[0]);
+    const gs::MixtureCellOf<NB> c = after(kCorners[0], sw);
     EXPECT_NE(c.bin[0].momentum[0], masses_of(kCorners[0]).p[0][0]);
   }
 }
