@@ -109,6 +109,11 @@ struct GranularSources {
     for (int lane = 0; lane < n; ++lane)
       for (int l = 0; l < NB; ++l)
         bins_present = bins_present || bin_mass[l][i0 + lane] > coupling::kBinPresenceFloor * mat[l].density;
+    const coupling::SourceSwitches& sw = model.switches;
+    const bool on_lanes = sw.drag_scheme == coupling::DragScheme::Coupled && dt > 0.0;
+    // Without a bin the half step changes nothing on the lanes (with PTE
+    // off it still moves an absent bin's PTE to its internal energy).
+    if (on_lanes && !bins_present && sw.pte) return;
     if (!bins_present) {
       for (int lane = 0; lane < kLaneChunk; ++lane) {
         voidage[lane] = 1.0;
@@ -117,11 +122,7 @@ struct GranularSources {
     } else {
       lane_coefficients<DIM>(gas_mass, gas_momentum, bin_mass, bin_momentum, mat, i0, last, K_gm, h, voidage);
     }
-    const coupling::SourceSwitches& sw = model.switches;
-    if (sw.drag_scheme == coupling::DragScheme::Coupled && dt > 0.0) {
-      // Without a bin the half step changes nothing (with PTE off it still
-      // moves an absent bin's PTE to its internal energy).
-      if (!bins_present && sw.pte) return;
+    if (on_lanes) {
       if (pte_first)
         integrate_on_lanes<DIM, true>(b, k, j, i0, n, mat, K_gm, h, voidage);
       else
