@@ -9,33 +9,40 @@
 #
 # Mesh: 180 x 12 root cells (1.67 cm) and 3 levels (finest 2.08 mm, six
 # cells across the layer); the layer stays on the finest level, the shock
-# and the lifted dust refine as they go. Blocks are 20 x 4 cells, flat on
+# and the lifted dust refine as they go. Blocks are 10 x 4 cells, flat on
 # purpose: refining a block refines its whole height, so the finest level
 # covers at least its parent block's height (8 finest cells, here 1.67 cm
-# for the 1.27 cm layer); buffer 1, since a buffer of 2 or more cells of a
-# 4-cell-tall block would refine the row above the layer too (the shock
-# moves ~2 cells in the 4 steps between regrids, but its Loehner indicator
-# flags enough cells ahead: every 2 gives the same to 1.5 ms); the solids
-# criterion at 1e-3 (chosen when the dense-packing flux F still acted below
-# the friction onset and crept the layer's top up ahead of the shock, alpha
+# for the 1.27 cm layer), and narrow, so that the shock's full-height
+# column of finest blocks is 4 cm wide, not 8 (20 x 4 blocks: 0.200 of the
+# uniform cell updates, 6 x 4: 0.157 but 1.3x slower per cell for their
+# ghosts); buffer 1, since a buffer of 2 or more cells of a 4-cell-tall
+# block would refine the row above the layer too (the shock moves ~2 cells
+# in the 4 steps between regrids, but its Loehner indicator flags enough
+# cells ahead: every 2 gives the same to 1.5 ms); the solids criterion at
+# 1e-3 (chosen when the dense-packing flux F still acted below the
+# friction onset and crept the layer's top up ahead of the shock, alpha
 # 5e-4 in the empty cell above it by 3 ms, which at 2e-4 refined the whole
 # row above the layer after 2 ms; F now starts at alpha_c, docs/model.md,
-# and the top stays put). To 1.5 ms: 0.18 of the cell
-# updates of the same run on a uniform 2.08 mm mesh, with the final density
-# within 3.0e-4 and the solids fraction within 1.2e-4 (relative L1;
-# perf/run_amr.sh); over the whole run, 0.200 (3071 steps; 0.21 while F
-# still crept the top up). The earlier
-# 240 x 16 root cells with 2 levels (3.1 mm) could not go below 0.29: their
-# finest band was 2.5 cm. 3-6 minutes on 2 cores (this VM's speed varies by
-# 2x). Cheaper, at a small cost in fidelity: mesh.adapt.criteria[0].max_level=2
-# keeps the gas shock above the layer at 4.2 mm (measured while F still
-# crept the top up, to 1.5 ms: 0.16 of the uniform cell updates; density
-# within 6.7e-4, solids within 2.6e-4; the mean 80 um edge height 0.3-0.7 m
-# behind the shock, there the dust blown off the layer's front end, 5.37 mm
-# against the uniform run's 5.62, the 10 um one 4.06 against 3.96). The thesis' resolution, 5 levels over 5 mm root cells (156 um finest):
+# and the top stays put). Over the whole run (3071 steps, as on the
+# uniform mesh): 0.176 of the cell updates of the same run on a uniform
+# 2.08 mm mesh (5.7x fewer; history.csv mesh.cells), with the density
+# within 6.8e-4 and the solids fraction within 7.2e-4 of the uniform
+# run's at 4.4 ms (relative L1, perf/amr_compare.py), the shock in the
+# same cell at every output and the mean edge heights of the dust blown
+# off the front end 1.4-1.8 m behind the shock within 1.6 % (80 um) and
+# 3.8 % (10 um) of the uniform run's (20 x 4 blocks: 1.0 %, 4.0 %); to
+# 1.5 ms, perf/run_amr.sh. 2-4 minutes on 2 cores (the uniform run: 12).
+# Cheaper, at a small cost in fidelity: mesh.adapt.criteria[0].max_level=2
+# keeps the gas shock above the layer at 4.2 mm (measured on 20 x 4 blocks
+# while F still crept the top up, to 1.5 ms: 0.16 of the uniform cell
+# updates; density within 6.7e-4, solids within 2.6e-4; the mean 80 um edge
+# height 0.3-0.7 m behind the shock, there the dust blown off the layer's
+# front end, 5.37 mm against the uniform run's 5.62, the 10 um one 4.06
+# against 3.96). The thesis' resolution, 5 levels over 5 mm root cells
+# (156 um finest):
 #   "mesh.cells=[600, 40]" mesh.max_level=5 mesh.refine[0].level=5
-# --check: 1.8 million cells at the start (4.3 million with ghosts, about
-# 4.6 GB) against 24.6 million uniform; some 4e4 steps of 2-3e6 cells,
+# --check: 1.8 million cells at the start (5.1 million with ghosts, about
+# 5.3 GB) against 24.6 million uniform; some 4e4 steps of 2-3e6 cells,
 # ~1e11 cell updates: 50-100 hours on 2 cores at 3-6e5 cell updates/s,
 # i.e. a cluster run (mpirun -np N; the deck does not change).
 #
@@ -75,7 +82,7 @@ problem:
 mesh:
   dim: 2
   cells: [180, 12]
-  block_cells: [20, 4]
+  block_cells: [10, 4]
   lower: [0.0, 0.0]
   upper: [3.0, 0.2]
   max_level: 3
