@@ -88,15 +88,36 @@ EOF
   rm -rf "$deps/src/extract" "$deps/src/dl"
 }
 
+# The patches a flavour's Kokkos is built with: the OpenMP host back end's
+# (every flavour but hip, whose host space is Serial) and the device's own.
+kokkos_patches() {  # $1 = flavour
+  local p=()
+  [ "$1" != hip ] && p+=("$here"/cmake/patches/kokkos-3.4.01-openmp-*.patch)
+  [ "$1" = hip ] && p+=("$here"/cmake/patches/kokkos-3.4.01-hip-*.patch)
+  [ "$1" = cuda ] && p+=("$here"/cmake/patches/kokkos-3.4.01-cuda13-*.patch)
+  printf '%s\n' "${p[@]}"
+}
+
 build_kokkos() {  # $1 = flavour (openmp|debug|cuda|hip)
   local flavour=$1 prefix="$deps/kokkos-$1"
-  if [ -f "$prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ] || [ -f "$prefix/lib64/cmake/Kokkos/KokkosConfig.cmake" ]; then
+  local patches stamp
+  mapfile -t patches < <(kokkos_patches "$flavour")
+  # An install stays only if it was built with today's patches: a patch
+  # added or changed since rebuilds it.
+  stamp=$(cat "${patches[@]}" | sha256sum | cut -d' ' -f1)
+  if { [ -f "$prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ] || [ -f "$prefix/lib64/cmake/Kokkos/KokkosConfig.cmake" ]; } &&
+     [ "$(cat "$prefix/patches.sha256" 2>/dev/null)" = "$stamp" ]; then
     log "Kokkos ($flavour) present in $prefix"
     return 0
   fi
+  [ -d "$prefix" ] && log "Kokkos ($flavour) in $prefix predates its patches; rebuilding" && rm -rf "$prefix"
   fetch_kokkos_source
   local src="$deps/src/kokkos-3.4.01-$flavour"
   rm -rf "$src" && cp -a "$kokkos_src" "$src"
+  for p in "${patches[@]}"; do
+    log "applying $(basename "$p")"
+    patch -s -p1 -d "$src" < "$p"
+  done
   local opts=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix"
               -DKokkos_ENABLE_SERIAL=ON -DKokkos_ENABLE_OPENMP=ON
               -DCMAKE_CXX_STANDARD=17 -DCMAKE_POSITION_INDEPENDENT_CODE=ON)
@@ -104,10 +125,6 @@ build_kokkos() {  # $1 = flavour (openmp|debug|cuda|hip)
     opts+=(-DCMAKE_BUILD_TYPE=Debug -DKokkos_ENABLE_DEBUG=ON -DKokkos_ENABLE_DEBUG_BOUNDS_CHECK=ON)
   fi
   if [ "$flavour" = hip ]; then
-    for p in "$here"/cmake/patches/kokkos-3.4.01-hip-*.patch; do
-      log "applying $(basename "$p")"
-      patch -s -p1 -d "$src" < "$p"
-    done
     # hipcc asks rocm_agent_enumerator for the GPUs present unless told the target.
     export HCC_AMDGPU_TARGET=gfx90a
     # Serial host space: Debian's hipcc (clang 15) has no omp.h without libomp-15-dev,
@@ -115,10 +132,6 @@ build_kokkos() {  # $1 = flavour (openmp|debug|cuda|hip)
     opts+=(-DKokkos_ENABLE_OPENMP=OFF -DKokkos_ENABLE_HIP=ON -DKokkos_ARCH_VEGA90A=ON -DCMAKE_CXX_COMPILER=hipcc)
   fi
   if [ "$flavour" = cuda ]; then
-    for p in "$here"/cmake/patches/kokkos-3.4.01-cuda13-*.patch; do
-      log "applying $(basename "$p")"
-      patch -s -p1 -d "$src" < "$p"
-    done
     export PATH="/usr/local/cuda/bin:$PATH"
     opts+=(-DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON -DKokkos_ARCH_AMPERE80=ON
            -DCMAKE_CXX_COMPILER="$src/bin/nvcc_wrapper")
@@ -133,6 +146,7 @@ build_kokkos() {  # $1 = flavour (openmp|debug|cuda|hip)
   # nvcc_wrapper is installed to bin/ so consumers can use it as their compiler.
   log "Kokkos ($flavour) built in $((SECONDS - t0)) s"
   echo "$((SECONDS - t0))" > "$prefix/build_seconds"
+  echo "$stamp" > "$prefix/patches.sha256"
   rm -rf "$src"
 }
 
