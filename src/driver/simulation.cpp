@@ -437,7 +437,6 @@ void Simulation::compute_rhs() {
 
 void Simulation::advance(double dt) {
   const int nc = layout_.num_conserved();
-  const auto interior = interior_cells(mesh_.grid());
   // `kept`: the share of what a clip adds to this stage's U that survives
   // into the step's result (the later stages' weights on U), so that
   // clipped_mass is the mass the step added, not the sum over stages.

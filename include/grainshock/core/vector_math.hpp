@@ -21,3 +21,17 @@ __attribute__((simd("notinbranch"))) double expm1(double) noexcept;
 #endif
 }
 #endif
+
+#include <Kokkos_Macros.hpp>
+
+namespace grainshock {
+
+// pow(x, y) of a base x >= 0 whose value at x = 0 the caller selects away.
+// libmvec's pow takes a scalar path for a lane with x = 0, 4x slower; a
+// guard `pow(x > 0 ? x : 1, y)` does not keep it off, since GCC splits
+// the call over the select into x > 0 ? pow(x, y) : pow(1, y), folds the
+// constant arm and calls pow on the raw x. A shift by 1e-300 it cannot
+// split: the same bits for every x above 1e-284, the base 1e-300 at 0.
+KOKKOS_FORCEINLINE_FUNCTION double pow_of_nonneg_base(double x, double y) { return pow(x + 1e-300, y); }
+
+}  // namespace grainshock

@@ -50,8 +50,9 @@ KOKKOS_INLINE_FUNCTION double pte_slip_update(double theta, double xi_slip,
   const double t = theta > 0.0 ? theta : 0.0;
   const double g = xi_slip * dt / alpha_rho;
   const bool producing = g > 0.0;
-  // pow called in every case, as expm1 above.
-  const double grown = pow(producing ? g + t * sqrt(t) : 1.0, 2.0 / 3.0);
+  // pow called in every case, as expm1 above, on a base >= 0 (g < 0 left
+  // out, and the result then selected away).
+  const double grown = pow_of_nonneg_base((producing ? g : 0.0) + t * sqrt(t), 2.0 / 3.0);
   return producing ? grown : t;
 }
 

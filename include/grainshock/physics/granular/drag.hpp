@@ -34,8 +34,7 @@ KOKKOS_FORCEINLINE_FUNCTION double particle_reynolds(double rho_g, double slip,
 // them on the vector lanes.
 KOKKOS_FORCEINLINE_FUNCTION double gidaspow_cd_times_re(double re_eff) {
   const double r = detail::nonneg(re_eff);
-  // pow(0, y) = 0, taken apart: libmvec's vector pow does x = 0 4x slower.
-  const double r0687 = pow(r > 0.0 ? r : 1.0, 0.687);
+  const double r0687 = pow_of_nonneg_base(r, 0.687);
   const double schiller_naumann = 24.0 * (1.0 + 0.15 * (r > 0.0 ? r0687 : 0.0));
   return r >= kCdReSwitch ? 0.44 * r : schiller_naumann;
 }

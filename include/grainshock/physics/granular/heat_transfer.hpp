@@ -25,8 +25,7 @@ KOKKOS_FORCEINLINE_FUNCTION double gunn_nusselt_of_pr13(double alpha_g, double r
   const double ag = alpha_g;
   const double r = detail::nonneg(re);
   // Re^0.7 as Re^0.5 Re^0.2: one pow less per bin (within 2 ulp of pow).
-  // pow(0, 0.2) = 0 taken apart: libmvec's vector pow does x = 0 4x slower.
-  const double r02_of_positive = pow(r > 0.0 ? r : 1.0, 0.2);
+  const double r02_of_positive = pow_of_nonneg_base(r, 0.2);
   const double r02 = r > 0.0 ? r02_of_positive : 0.0;
   const double r07 = sqrt(r) * r02;
   return (7.0 - 10.0 * ag + 5.0 * ag * ag) * (1.0 + 0.7 * r02 * pr13) +
