@@ -40,8 +40,10 @@ gs::SourceModel source_model_of(int n) {
 // 0.62 (both drag branches), slips of up to 200 m/s, Theta from 0 to 50
 // m^2/s^2 and a negative PTE in some cells (the transport step's error the
 // integrator repairs), gas and bins at different temperatures.
+// dense: every bin present and alpha_total from 0.25 to 0.62 (alpha_g below
+// Gidaspow's 0.8 in every cell, so that whole chunks take the Ergun drag).
 void fill_random_cells(const gs::FieldView& U, const gs::VariableLayout& vars, const gs::SourceModel& model,
-                       unsigned seed) {
+                       unsigned seed, bool dense = false) {
   auto u = Kokkos::create_mirror_view(U);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -51,11 +53,11 @@ void fill_random_cells(const gs::FieldView& U, const gs::VariableLayout& vars, c
     gs::MixturePrimitive w;
     w.gas.rho = 0.5 + 10 * unit(rng);
     w.gas.p = 1e5 * (0.5 + 50 * unit(rng));
-    const double total = 0.62 * unit(rng);
+    const double total = dense ? 0.25 + 0.37 * unit(rng) : 0.62 * unit(rng);
     for (int d = 0; d < vars.dim; ++d) w.gas.u[d] = 400 * (unit(rng) - 0.5);
     for (int l = 0; l < vars.nbins; ++l) {
-      const bool absent = unit(rng) < 0.2;
-      w.bin[l].alpha = absent ? 0.0 : total / vars.nbins * (0.5 + unit(rng));
+      const bool absent = !dense && unit(rng) < 0.2;
+      w.bin[l].alpha = absent ? 0.0 : total / vars.nbins * (dense ? 0.9 + 0.2 * unit(rng) : 0.5 + unit(rng));
       for (int d = 0; d < vars.dim; ++d) w.bin[l].u[d] = w.gas.u[d] + 200 * (unit(rng) - 0.5);
       w.bin[l].theta = unit(rng) < 0.1 ? 0.0 : 50 * unit(rng);
       w.bin[l].T = 300 + 600 * unit(rng);
@@ -105,7 +107,7 @@ const Options kOptions[] = {
 };
 
 template <int NB>
-void compare_bin_count() {
+void compare_bin_count(const bool dense = false) {
   for (int dim = 1; dim <= 3; ++dim)
     for (const Options& opt : kOptions)
       for (const bool pte_first : {true, false}) {
@@ -118,7 +120,7 @@ void compare_bin_count() {
         const int ncomp = vars.num_conserved();
         gs::FieldView fixed = field("U_fixed", g, ncomp), general = field("U_general", g, ncomp),
                       chunked = field("U_chunked", g, ncomp);
-        fill_random_cells(general, vars, model, 17u * NB + dim);
+        fill_random_cells(general, vars, model, 17u * NB + dim, dense);
         Kokkos::deep_copy(fixed, general);
         Kokkos::deep_copy(chunked, general);
         const double dt = 2e-7;  // K dt / m from ~1e-3 (400 um, dilute) to ~1e2 (5 um, dense)
@@ -126,9 +128,14 @@ void compare_bin_count() {
         run_sources<0>(general, g, vars, model, dt, pte_first);
         run_sources_in_chunks<NB>(chunked, gs::interior_range(g), vars, model, dt, pte_first);
         const std::string what = std::to_string(NB) + " bins, " + std::to_string(dim) + "D, " + opt.name +
+                                 (dense ? ", dense" : "") +
                                  (pte_first ? ", before transport" : ", after transport");
         std::string where;
-        const double worst = worst_component_difference(fixed, general, ncomp, gs::interior_range(g), where);
+        // Dense rows: where the bin-bin drag nearly cancels a momentum the two
+        // cell kernels' rounding reached 9.3e-13 of the cell's own value (3
+        // bins, 3D); there against each component's scale, as the chunks.
+        const double worst = dense ? worst_difference_of_component_scale(fixed, general, ncomp, gs::interior_range(g), where)
+                                   : worst_component_difference(fixed, general, ncomp, gs::interior_range(g), where);
         EXPECT_LE(worst, 1e-13) << what << ": " << where;
         // The chunks' lanes: libmvec's pow and expm1 within a few ulp of
         // libm's, and the vectoriser's own contraction of a*b + c, so each
@@ -147,6 +154,12 @@ TEST(SourceBinCount, OneBinMatchesRunTimeCount) { compare_bin_count<1>(); }
 TEST(SourceBinCount, TwoBinsMatchRunTimeCount) { compare_bin_count<2>(); }
 TEST(SourceBinCount, ThreeBinsMatchRunTimeCount) { compare_bin_count<3>(); }
 TEST(SourceBinCount, FourBinsMatchRunTimeCount) { compare_bin_count<4>(); }
+// Every cell below alpha_g 0.8: the chunks take the Ergun drag alone
+// (GranularSources::ergun_only), the run-time kernel Gidaspow's switch.
+TEST(SourceBinCount, DenseChunksMatchRunTimeCount) {
+  compare_bin_count<1>(true);
+  compare_bin_count<3>(true);
+}
 
 // The chunks' coefficients come from libmvec's pow: a cell's result must
 // not depend on where it sits in the row range launched (a full chunk, the

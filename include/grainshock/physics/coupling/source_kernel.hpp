@@ -119,8 +119,10 @@ struct GranularSources {
         voidage[lane] = 1.0;
         for (int l = 0; l < NB; ++l) K_gm[l][lane] = h[l][lane] = 0.0;
       }
+    } else if (ergun_only(bin_mass, mat, i0, last)) {
+      lane_coefficients<DIM, true>(gas_mass, gas_momentum, bin_mass, bin_momentum, mat, i0, last, K_gm, h, voidage);
     } else {
-      lane_coefficients<DIM>(gas_mass, gas_momentum, bin_mass, bin_momentum, mat, i0, last, K_gm, h, voidage);
+      lane_coefficients<DIM, false>(gas_mass, gas_momentum, bin_mass, bin_momentum, mat, i0, last, K_gm, h, voidage);
     }
     if (on_lanes) {
       if (pte_first)
@@ -192,9 +194,25 @@ struct GranularSources {
     }
   }
 
+  // Whether every lane of the chunk (those past `last` repeating it) has
+  // alpha_g < 0.8, as gas_bin_coefficients_of_masses computes it: a packed
+  // bed's chunk then takes the Ergun drag alone, without Wen-Yu's two pow
+  // (the same values: Gidaspow's switch selects Ergun there).
+  bool ergun_only(const double* const (&bin_mass)[NB], const BinMaterial (&mat)[NB], const int i0,
+                  const int last) const {
+    bool dense = true;
+    for (int lane = 0; lane < kLaneChunk; ++lane) {
+      const int i = i0 + lane < last ? i0 + lane : last;
+      double alpha_t = 0.0;
+      for (int l = 0; l < NB; ++l) alpha_t += granular::detail::nonneg(bin_mass[l][i] / mat[l].density);
+      dense = dense && granular::rdf_gas_fraction(alpha_t) < granular::kGidaspowAlphaSwitch;
+    }
+    return dense;
+  }
+
   // K_gm, h_m and the voidage factor of the cells i0 .. i0 + kLaneChunk - 1
   // (those past `last` repeat it), one cell per vector lane.
-  template <int DIM>
+  template <int DIM, bool ERGUN_ONLY>
   void lane_coefficients(const double* gas_mass, const double* const (&gas_momentum)[DIM],
                          const double* const (&bin_mass)[NB], const double* const (&bin_momentum)[NB][DIM],
                          const BinMaterial (&mat)[NB], const int i0, const int last, double (&K_gm)[NB][kLaneChunk],
@@ -215,8 +233,8 @@ struct GranularSources {
         for (int d = 0; d < DIM; ++d) p[l][d] = bin_momentum[l][d][i];
       }
       double K[NB], hl[NB];
-      coupling::gas_bin_coefficients_of_masses<NB, DIM>(m_g, p_g, m, p, mat, transport, switches, pr13, K, hl,
-                                                        voidage[lane]);
+      coupling::gas_bin_coefficients_of_masses<NB, DIM, ERGUN_ONLY>(m_g, p_g, m, p, mat, transport, switches, pr13,
+                                                                    K, hl, voidage[lane]);
       GS_UNROLL
       for (int l = 0; l < NB; ++l) {
         K_gm[l][lane] = K[l];

@@ -325,8 +325,10 @@ KOKKOS_INLINE_FUNCTION void gas_bin_coefficients(const MixtureCellOf<NB>& c, con
 // put on the vector lanes, where GCC keeps no frozen-state struct in
 // registers. The same arithmetic in the same order (SourceBinCount tests
 // the two against each other). Every bin's density and diameter must be
-// positive (a deck's are), which spares the lanes those tests.
-template <int NB, int DIM>
+// positive (a deck's are), which spares the lanes those tests. ERGUN_ONLY:
+// the caller knows alpha_g < 0.8 in the cell (a dense chunk), so the
+// Wen-Yu branch and its voidage factor (1 there) are left out.
+template <int NB, int DIM, bool ERGUN_ONLY = false>
 KOKKOS_FORCEINLINE_FUNCTION void gas_bin_coefficients_of_masses(double m_g, const double (&p_g)[DIM],
                                                                 const double (&m)[NB], const double (&p)[NB][DIM],
                                                                 const BinMaterial* mat, const GasTransport& tr,
@@ -343,7 +345,7 @@ KOKKOS_FORCEINLINE_FUNCTION void gas_bin_coefficients_of_masses(double m_g, cons
     present[l] = m[l] > kBinPresenceFloor * rho;
   }
   const double alpha_g = granular::rdf_gas_fraction(alpha_t);
-  voidage_factor = granular::gidaspow_voidage_factor(alpha_g);
+  voidage_factor = ERGUN_ONLY ? 1.0 : granular::gidaspow_voidage_factor(alpha_g);
   const bool gas = m_g > kGasMassFloor;
   const double rho_g = gas ? m_g / alpha_g : 0.0;
   double v_g[3] = {0.0, 0.0, 0.0};
@@ -355,8 +357,12 @@ KOKKOS_FORCEINLINE_FUNCTION void gas_bin_coefficients_of_masses(double m_g, cons
     GS_UNROLL
     for (int k = 0; k < DIM; ++k) v[k] = present[l] ? p[l][k] / m[l] : 0.0;
     const double slip = slip_speed(v_g, v);
-    const double K = granular::gidaspow_exchange_coefficient(alpha_g, voidage_factor, alpha[l], rho_g, tr.viscosity,
-                                                             mat[l].diameter, slip);
+    double K;
+    if constexpr (ERGUN_ONLY)
+      K = granular::ergun_exchange_coefficient(alpha_g, alpha[l], rho_g, tr.viscosity, mat[l].diameter, slip);
+    else
+      K = granular::gidaspow_exchange_coefficient(alpha_g, voidage_factor, alpha[l], rho_g, tr.viscosity,
+                                                  mat[l].diameter, slip);
     K_gm[l] = (gas & present[l]) ? K : 0.0;
     const double re = granular::particle_reynolds(rho_g, slip, mat[l].diameter, tr.viscosity);
     const double hl = granular::gunn_heat_transfer_coefficient_of_pr13(alpha_g, alpha[l], tr.conductivity,

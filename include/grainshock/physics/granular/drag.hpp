@@ -70,6 +70,19 @@ KOKKOS_FORCEINLINE_FUNCTION double gidaspow_voidage_factor(double alpha_g) {
   return alpha_g >= kGidaspowAlphaSwitch ? wen_yu : 1.0;
 }
 
+// The Ergun branch alone, for a caller that knows its cells have
+// alpha_g < 0.8: the Wen-Yu branch's two pow are then not needed.
+KOKKOS_FORCEINLINE_FUNCTION double ergun_exchange_coefficient(
+    double alpha_g, double alpha_m, double rho_g, double mu_g, double d,
+    double slip) {
+  const double am = detail::nonneg(alpha_m);
+  const double v = detail::dabs(slip);
+  const double ag = detail::dmax(alpha_g, kAlphaGasFloor);
+  const double as_tot = detail::nonneg(1.0 - alpha_g);
+  const double ergun = 150.0 * am * as_tot * mu_g / (ag * d * d) + 1.75 * rho_g * am * v / d;
+  return am == 0.0 ? 0.0 : ergun;
+}
+
 KOKKOS_FORCEINLINE_FUNCTION double gidaspow_exchange_coefficient(
     double alpha_g, double voidage_factor, double alpha_m, double rho_g,
     double mu_g, double d, double slip) {
@@ -77,9 +90,7 @@ KOKKOS_FORCEINLINE_FUNCTION double gidaspow_exchange_coefficient(
   const double v = detail::dabs(slip);
   const double re_eff = alpha_g * particle_reynolds(rho_g, v, d, mu_g);
   const double wen_yu = 0.75 * gidaspow_cd_times_re(re_eff) * mu_g * am / (d * d * voidage_factor);
-  const double ag = detail::dmax(alpha_g, kAlphaGasFloor);
-  const double as_tot = detail::nonneg(1.0 - alpha_g);
-  const double ergun = 150.0 * am * as_tot * mu_g / (ag * d * d) + 1.75 * rho_g * am * v / d;
+  const double ergun = ergun_exchange_coefficient(alpha_g, alpha_m, rho_g, mu_g, d, slip);
   const double K = alpha_g >= kGidaspowAlphaSwitch ? wen_yu : ergun;
   return am == 0.0 ? 0.0 : K;
 }
