@@ -200,14 +200,13 @@ struct GranularSources {
   // (the same values: Gidaspow's switch selects Ergun there).
   bool ergun_only(const double* const (&bin_mass)[NB], const BinMaterial (&mat)[NB], const int i0,
                   const int last) const {
-    bool dense = true;
-    for (int lane = 0; lane < kLaneChunk; ++lane) {
+    for (int lane = 0; lane < kLaneChunk; ++lane) {  // a dilute chunk stops at its first cell
       const int i = i0 + lane < last ? i0 + lane : last;
       double alpha_t = 0.0;
       for (int l = 0; l < NB; ++l) alpha_t += granular::detail::nonneg(bin_mass[l][i] / mat[l].density);
-      dense = dense && granular::rdf_gas_fraction(alpha_t) < granular::kGidaspowAlphaSwitch;
+      if (!(granular::rdf_gas_fraction(alpha_t) < granular::kGidaspowAlphaSwitch)) return false;
     }
-    return dense;
+    return true;
   }
 
   // K_gm, h_m and the voidage factor of the cells i0 .. i0 + kLaneChunk - 1
