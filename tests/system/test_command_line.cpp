@@ -163,3 +163,25 @@ TEST(CommandLine, EveryShippedSceneDeckPassesCheck) {
   }
   EXPECT_GE(decks, 15);
 }
+
+// The layer deck's thesis-resolution variant (Table 5.4: 5 levels, 156 um
+// finest), taken from the deck's own header line, is accepted by --check,
+// and its mesh at the start holds, ghosts included, under a quarter of the
+// 24.6 million cells of a uniform 156 um mesh (measured 5.07 million).
+TEST(CommandLine, LayerDeckThesisResolutionVariantPassesCheck) {
+  const fs::path deck = fs::path(GRAINSHOCK_SOURCE_DIR) / "inputs" / "dust_layer_2d_case1.yaml";
+  std::ifstream in(deck);
+  std::string line, overrides;
+  while (std::getline(in, line))
+    if (line.rfind("#   ", 0) == 0 && line.find("mesh.max_level=5") != std::string::npos) overrides = line.substr(4);
+  ASSERT_FALSE(overrides.empty()) << deck << " has no header line with the thesis-resolution overrides";
+  const BinaryResult r = run_binary(deck.string() + " --check " + overrides);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("max_level: 5"), std::string::npos) << r.output;
+  const std::string key = "bytes per cell, ";
+  const size_t at = r.output.find(key);
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double cells_with_ghosts = std::stod(r.output.substr(at + key.size()));
+  const double uniform = (3.0 / (0.2 / 40 / 32)) * (0.2 / (0.2 / 40 / 32));
+  EXPECT_LT(cells_with_ghosts, uniform / 4) << r.output;
+}
