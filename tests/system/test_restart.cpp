@@ -106,12 +106,13 @@ TEST(Restart, StoppedAtHalfTimeAndContinuedGivesTheSameFiles) {
 
 // problem.wall_time stops the run cleanly with a checkpoint and says how to
 // go on; going on finishes the run as if it had never stopped. The limit is
-// a sixth of the whole run's 0.3 s on one thread of this VM (0.4 s, when the
-// run took longer, stopped nothing once the gas kernels were vectorised).
+// a quarter of the whole run's 0.12 s on one thread of this VM (0.05 s, a
+// sixth of the run when it took 0.3 s, left too little margin once Kokkos
+// ran one thread without a parallel region per launch).
 TEST(Restart, WallTimeStopsWithACheckpointAndTheRunGoesOn) {
   const auto d = fresh_temp_dir("restart_wall");
   write_text_file(d, "deck.yaml", kDeck);
-  const auto first = run_in(d, "deck.yaml problem.wall_time=0.05");
+  const auto first = run_in(d, "deck.yaml problem.wall_time=0.03");
   ASSERT_EQ(first.code, 0) << first.output;
   ASSERT_NE(first.output.find("stopped at problem.wall_time"), std::string::npos) << first.output;
   ASSERT_NE(first.output.find("--restart out/run.checkpoint"), std::string::npos) << first.output;
@@ -120,12 +121,14 @@ TEST(Restart, WallTimeStopsWithACheckpointAndTheRunGoesOn) {
   expect_same_outputs(d);
 }
 
-// SIGTERM (sent once the second snapshot exists): a checkpoint and a last
+// SIGTERM (sent as soon as the second snapshot exists, three quarters of
+// the run before its end: the whole run takes 0.12 s on one thread of this
+// VM, and a 0.05 s delay had let it finish first): a checkpoint and a last
 // snapshot, exit 143, where both are named.
 TEST(Restart, SigtermWritesACheckpointAndTheRunGoesOn) {
   const auto d = fresh_temp_dir("restart_term");
   write_text_file(d, "deck.yaml", kDeck);
-  const auto first = signal_when(d, "deck.yaml", "out/run.00001.h5", 0.05, "TERM");
+  const auto first = signal_when(d, "deck.yaml", "out/run.00001.h5", 0.0, "TERM");
   ASSERT_EQ(first.code, 143) << first.output;
   ASSERT_NE(first.output.find("the checkpoint is out/run.checkpoint"), std::string::npos) << first.output;
   const auto second = run_in(d, "--restart out/run.checkpoint");
