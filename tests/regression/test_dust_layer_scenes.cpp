@@ -2,7 +2,9 @@
 // meshes (3 adaptive levels): case I (thesis Sec. 5.3,
 // inputs/dust_layer_2d_case1.yaml, finest 2.1 mm) run in-process to 2.4 ms
 // (the shock near x = 1.25 m) and the stratified layers (Sec. 5.4.2,
-// inputs/stratified_layers_2d.yaml, finest 1.06 mm) to 1.5 ms.
+// inputs/stratified_layers_2d.yaml, finest 1.06 mm) to 1 ms; the thesis'
+// force analysis behind the shock on case I's short deck (1.27 mm), and the
+// layer's front end on it under 0.32 mm cells.
 // Asserted, as what must hold on any grid: the gas shock runs at about
 // the Mach 1.4 speed of clean air, a little slower; ahead of it the layer is
 // undisturbed; the run needs no step retry and clips a negligible mass.
@@ -134,4 +136,103 @@ TEST(DustLayerScenes, StratifiedLayersMixBehindTheShockOverAnUndisturbedLayer) {
   const EdgeHeights h =
       expect_layer_scene_holds("stratified_layers_2d.yaml", "stratified layers", 1.0e-3, 0.05, 0.0127, 0.05);
   EXPECT_GE(h.near[0] - h.ahead[0], 1.06e-3);
+}
+
+namespace {
+
+// Mass-weighted mean of one of a bin's accelerations (binN.accel_<term>_y)
+// over the dispersed cells at the layer's top (1e-5 < alpha_l < 2e-2) in
+// the columns between `near` and `far` metres behind x_shock.
+struct DispersedMean {
+  double value = 0;
+  int cells = 0;
+};
+DispersedMean dispersed_mean(const gs::Snapshot& s, int bin, const std::string& term, double x_shock, double near,
+                             double far) {
+  const std::string b = "bin" + std::to_string(bin);
+  const auto& alpha = gs::testing::field_values(s, b + ".alpha");
+  const auto& accel = gs::testing::field_values(s, b + ".accel_" + term + "_y");
+  double sum = 0, weight = 0;
+  DispersedMean m;
+  for (size_t o = 0; o < alpha.size(); ++o) {
+    const double behind = x_shock - gs::testing::snapshot_center(s, o, 0);
+    if (behind < near || behind > far || alpha[o] <= 1e-5 || alpha[o] >= 2e-2) continue;
+    sum += alpha[o] * accel[o];
+    weight += alpha[o];
+    ++m.cells;
+  }
+  m.value = weight > 0 ? sum / weight : std::nan("");
+  return m;
+}
+
+}  // namespace
+
+// The thesis' force analysis near the shock (Sec. 5.3.4.1, its line A, Fig.
+// 5.13-5.14): in the dust dispersed at the layer's top, lift pulls the
+// larger grains up harder than the smaller ones, drag pushes the smaller
+// ones down harder, and the hindrance (bin-bin drag) acts on the two in
+// opposite directions, the 10 um grains pulling the 80 um ones down. On
+// the short case I deck (1.27 mm cells) cut to its first 0.81 m and 1 ms,
+// 0.1-0.3 m behind the shock (measured: lift 974 against 412 m/s^2, drag
+// -453 against -2915, hindrance -4213 against +5315; at 0.635 mm, 0.2-0.3 m
+// behind, 3023 / 405, -962 / -4916, -1606 / +3583: lift grows with the
+// resolved shear, docs/model.md "Lifting and resolution").
+TEST(DustLayerScenes, LargerGrainsFeelMoreLiftAndLessDragBehindTheShock) {
+  const double t_end = 1.0e-3;
+  gs::Deck deck = gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/dust_layer_2d_case1_short.yaml",
+                                 {"problem.t_end=" + std::to_string(t_end), "mesh.upper=[0.8128, 0.0508]",
+                                  "mesh.cells=[640, 40]", "initial.regions[0].upper=[0.8128, 0.0127]",
+                                  "output.force_budget=true"});
+  gs::Simulation sim(gs::make_run_config(deck));
+  gs::testing::run_to(sim, t_end);
+  const gs::Snapshot snap = gs::take_snapshot(sim);
+  gs::LiftingSettings ls;
+  ls.layer_top = 0.0127;
+  ls.ambient_pressure = 67000.0;
+  const gs::LiftingProfile p = gs::lifting_profile(snap, ls);
+  ASSERT_TRUE(p.shock_found);
+  const double near = 0.1, far = 0.3;
+  DispersedMean lift[2], drag[2], hindrance[2];
+  for (int l = 0; l < 2; ++l) {
+    lift[l] = dispersed_mean(snap, l + 1, "lift", p.shock_x, near, far);
+    drag[l] = dispersed_mean(snap, l + 1, "drag", p.shock_x, near, far);
+    hindrance[l] = dispersed_mean(snap, l + 1, "hindrance", p.shock_x, near, far);
+  }
+  std::printf("short case I at %.1f ms, shock x %.3f m; dispersed cells %.1f-%.1f m behind it: 80 um (%d cells) "
+              "lift %.0f, drag %.0f, hindrance %.0f m/s^2; 10 um (%d cells) lift %.0f, drag %.0f, hindrance %.0f\n",
+              t_end * 1e3, p.shock_x, near, far, lift[0].cells, lift[0].value, drag[0].value, hindrance[0].value,
+              lift[1].cells, lift[1].value, drag[1].value, hindrance[1].value);
+  ASSERT_GE(lift[0].cells, 10);
+  ASSERT_GE(lift[1].cells, 10);
+  EXPECT_GT(lift[1].value, 0.0);
+  EXPECT_GT(lift[0].value, lift[1].value);
+  EXPECT_LT(drag[0].value, 0.0);
+  EXPECT_LT(drag[1].value, drag[0].value);
+  EXPECT_LT(hindrance[0].value, 0.0);
+  EXPECT_GT(hindrance[1].value, 0.0);
+  EXPECT_EQ(sim.retried_steps(), 0);
+}
+
+// The layer's front end under 0.32 mm cells (case I's short deck cut to its
+// first 10 cm, 0.15 ms): the inflow's post-shock gas piles the front of the
+// layer into a packed ridge whose top edge once had a face where the
+// compaction speed was reconstructed to 0 while the solids pressure stayed
+// positive; AUSM's pressure diffusion over c = eps then moved the 10 um grains
+// at 2.5e8 m/s at step 546, and the run stopped at step 551 however small
+// its step (docs/model.md, "Leading edges"). Coarser cells never met it.
+TEST(DustLayerScenes, LayerFrontUnderFineCellsRunsWithoutRetries) {
+  const double t_end = 1.5e-4;
+  gs::Deck deck = gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/dust_layer_2d_case1_short.yaml",
+                                 {"problem.t_end=" + std::to_string(t_end), "mesh.upper=[0.1016, 0.0508]",
+                                  "mesh.cells=[320, 160]", "mesh.block_cells=[40, 40]",
+                                  "initial.regions[0].upper=[0.1016, 0.0127]"});
+  gs::Simulation sim(gs::make_run_config(deck));
+  const auto& v = sim.layout();
+  const auto totals0 = sim.totals();
+  gs::testing::run_to(sim, t_end);
+  const double clipped = sim.clipped_mass() / (totals0[v.bin_density(0)] + totals0[v.bin_density(1)]);
+  std::printf("layer front at 0.32 mm to %.2f ms: %ld steps, %ld retried, clipped %.2e of the dust\n", t_end * 1e3,
+              sim.step(), sim.retried_steps(), clipped);
+  EXPECT_EQ(sim.retried_steps(), 0);
+  EXPECT_LT(clipped, 1e-9);
 }

@@ -205,3 +205,56 @@ TEST(BinFaceFlux, BinAbsentOnBothSidesHasExactlyZeroFlux) {
     EXPECT_FALSE(std::signbit(v));
   }
 }
+
+// At a bin's edge the face takes the cells' own compaction speed and
+// pressures, as it takes their Theta and T. The row is the top of a layer
+// (alpha 0.234 over a cell at 0.072 under an empty one, all at rest) in
+// which the lower cells' compaction speed is six times the top cell's, so
+// that minmod puts the reconstructed speed on the top cell's upper face at
+// its TVD bound, zero, while its solids pressure (2.5 times the top cell's
+// below it) stays positive there. With those face values AUSM+-up's
+// pressure diffusion (p_R - p_L)/((ar_L + ar_R) c12) over c12 = eps gave the
+// grains 1.3e8 m/s (the 0.32 mm layer's front end, docs/model.md "Leading
+// edges"); with the cells' 0.49 m/s it is a fraction of a metre per second.
+TEST(BinFaceFlux, EdgeFaceTakesTheCellsCompactionSpeed) {
+  const gs::BlockGrid g = small_grid(1);
+  gs::VariableLayout vars;
+  vars.dim = 1;
+  vars.nbins = 1;
+  const gs::GranularModel model = model_of(1);
+  gs::FieldView W = field("W", g, vars.num_primitive()), C = field("C", g, vars.num_closures());
+  gs::FieldView F = field("F", g, vars.num_conserved()), A = field("A", g, vars.num_face());
+  auto w = Kokkos::create_mirror_view(W);
+  auto c = Kokkos::create_mirror_view(C);
+  const int top = 6;  // the layer's top cell (stored index); the face above it is face `top + 1`
+  gs::testing::for_each_stored_cell(w, [&](size_t b, size_t k, size_t j, size_t i) {
+    const bool below = static_cast<int>(i) < top, at_top = static_cast<int>(i) == top;
+    w(b, vars.prim_density(), k, j, i) = 1.2;
+    w(b, vars.prim_pressure(), k, j, i) = 1e5;
+    w(b, vars.prim_alpha(0), k, j, i) = below ? 0.234 : at_top ? 0.072 : 0.0;
+    w(b, vars.prim_theta(0), k, j, i) = below || at_top ? 0.05 : 0.0;
+    w(b, vars.prim_temperature(0), k, j, i) = 295.0;
+    c(b, vars.closure_solids_pressure(0), k, j, i) = below ? 20.0 : at_top ? 8.0 : 0.0;
+    c(b, vars.closure_compaction_speed(), k, j, i) = below ? 3.0 : at_top ? 0.49 : 0.0;
+    c(b, vars.closure_alpha_max(), k, j, i) = 0.65;
+  });
+  Kokkos::deep_copy(W, w);
+  Kokkos::deep_copy(C, c);
+  // The premise: the speed's face value is at the bound, the pressure's not.
+  gs::MusclScheme muscl;
+  const auto lim = muscl.with<gs::Limiter::Minmod>();
+  ASSERT_EQ(lim.upper_face(3.0, 0.49, 0.0), 0.0);
+  ASSERT_GT(lim.upper_face(20.0, 8.0, 0.0), 1.0);
+  gs::bin_face_fluxes("edge", 0, gs::interior_face_range(g, 0), W, C, F, A, vars, model, gs::Reconstruction::Muscl,
+                      muscl);
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), F);
+  const double rho_s = model.bins.mat[0].density;
+  for (int b = 0; b < g.num_blocks(); ++b) {
+    const double mdot = f(b, vars.bin_density(0), 0, 0, top + 1);
+    // Upward (p_L > p_R = 0), and the grains' speed through the face
+    // mdot / (alpha rho) of the top cell: 0.26 m/s by hand.
+    const double speed = mdot / (0.072 * rho_s);
+    EXPECT_GT(speed, 0.0) << "block " << b;
+    EXPECT_LT(speed, 1.0) << "block " << b;
+  }
+}

@@ -128,32 +128,46 @@ struct BinFaceFlux {
     return !(lo * kEdgeAlphaRatio > hi);
   }
 
+  // The cells' own values on both sides of the face where `cell` holds.
+  KOKKOS_FORCEINLINE_FUNCTION static void take_cell_values_if(bool cell, FaceValues& q) {
+    q.left = cell ? q.cell_left : q.left;
+    q.right = cell ? q.cell_right : q.right;
+  }
+
   KOKKOS_FORCEINLINE_FUNCTION void bin_flux(int l, const FaceValues& c_mix, const FaceValues& alpha_max,
                                             double at_l, double at_r, int b, int k, int j, int i, long s,
                                             BinFaceSums& sums) const {
     const FaceValues alpha = nonnegative_face_values(W, vars.prim_alpha(l), b, k, j, i, s);
     FaceValues theta = nonnegative_face_values(W, vars.prim_theta(l), b, k, j, i, s);
     FaceValues T = face_values(W, vars.prim_temperature(l), b, k, j, i, s);
+    FaceValues ps = nonnegative_face_values(C, vars.closure_solids_pressure(l), b, k, j, i, s);
+    FaceValues pf = nonnegative_face_values(C, vars.closure_friction_pressure(l), b, k, j, i, s);
+    FaceValues c = c_mix;
     // At a bin's edge the cell next to the face can lose most of its mass
     // in a step; with Theta reconstructed apart from alpha the PTE it keeps
     // is then no longer a mean of its neighbours' and Theta ran away
     // (1e7 m^2/s^2 at the dense curtain's front). Cell values keep it one.
+    // The compaction speed and the pressures, which follow from Theta and
+    // alpha, take the same rule: reconstructed on their own, the speed
+    // snapped to 0 on a face where the pressure stayed positive (a layer's
+    // top under 0.32 mm cells: c 0 against the cell's 0.49 m/s, p 1.4 Pa),
+    // and with u = 0 there AUSM's pressure diffusion (p_R - p_L)/(ar c12)
+    // over c12 = eps moved the grains at 2.5e8 m/s.
     if constexpr (REC == Reconstruction::Muscl) {
       const bool edge = bin_edge_in_stencil(l, b, k, j, i, s);
-      theta.left = edge ? theta.cell_left : theta.left;
-      theta.right = edge ? theta.cell_right : theta.right;
-      T.left = edge ? T.cell_left : T.left;
-      T.right = edge ? T.cell_right : T.right;
+      take_cell_values_if(edge, theta);
+      take_cell_values_if(edge, T);
+      take_cell_values_if(edge, ps);
+      take_cell_values_if(edge, pf);
+      take_cell_values_if(edge, c);
     }
     FaceValues u[DIM];
     GS_UNROLL
     for (int d = 0; d < DIM; ++d) u[d] = face_values(W, vars.prim_bin_velocity(l, d), b, k, j, i, s);
-    const FaceValues ps = nonnegative_face_values(C, vars.closure_solids_pressure(l), b, k, j, i, s);
-    const FaceValues pf = nonnegative_face_values(C, vars.closure_friction_pressure(l), b, k, j, i, s);
     // A reconstructed state that is not admissible falls back to cell values.
     const bool ok = alpha.left >= 0.0 && alpha.right >= 0.0 && theta.left >= 0.0 && theta.right >= 0.0 &&
                     T.left > 0.0 && T.right > 0.0 && ps.left >= 0.0 && ps.right >= 0.0 && pf.left >= 0.0 &&
-                    pf.right >= 0.0 && c_mix.left >= 0.0 && c_mix.right >= 0.0;
+                    pf.right >= 0.0 && c.left >= 0.0 && c.right >= 0.0;
     const double rho_s = density[l], cv = heat_capacity[l];
     granular::AusmSide L, R;
     L.alpha = left_of(alpha, ok);
@@ -171,8 +185,8 @@ struct BinFaceFlux {
     R.e_specific = cv * right_of(T, ok);
     L.p_total = left_of(ps, ok) + left_of(pf, ok);
     R.p_total = right_of(ps, ok) + right_of(pf, ok);
-    L.c_mix = left_of(c_mix, ok);
-    R.c_mix = right_of(c_mix, ok);
+    L.c_mix = left_of(c, ok);
+    R.c_mix = right_of(c, ok);
     L.alpha_max = left_of(alpha_max, ok);
     R.alpha_max = right_of(alpha_max, ok);
     L.alpha_solid_total = at_l;
