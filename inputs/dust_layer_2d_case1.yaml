@@ -46,25 +46,21 @@
 # ~1e11 cell updates: 50-100 hours on 2 cores at 3-6e5 cell updates/s,
 # i.e. a cluster run (mpirun -np N; the deck does not change).
 #
-# Known gap (see the closing note of the dust-layer issue): the layer edge
-# behind the shock does not rise, where the thesis (Fig. 5.10) shows
-# centimetres. Mean edge 0.45-0.55 m behind the shock: at 2.08 mm (this
-# deck) at the initial top cell for both bins at every output to 4 ms; at
-# 1.04 mm (mesh.max_level=4 mesh.refine[0].level=4) 0.1-0.2 mm above it for
-# 80 um (a few columns one cell up) and not at all for 10 um to 2.5 ms.
-# What rises (to 2-14 cm, 1-1.5 m behind the shock) is the dust blown off
-# the layer's front end at the inflow face. The one-cell rise reported
-# before was the layer's top creeping (the dense-packing flux F below the
-# friction onset, now off there), not lifting. Not yet understood. A first
-# look with output.force_budget=true (README, docs/images/force_budget_case1.png):
-# at 2.5 ms, 13 and 28 cm behind the shock, lift raises the top cell's 80 um
-# grains by 1.3-1.5e3 m/s^2, while the intergranular stress, which the
-# thesis finds pulling grains up behind the reflected compaction wave, stays
-# below 300 m/s^2. On the short deck (dust_layer_2d_case1_short.yaml,
-# docs/model.md "The shocked layer"): the gas flows down into the layer
-# behind the shock, drags it down and compacts it 4.4 mm below its initial
-# top; ~1 ms behind the shock the pore gas flows back out and lifts the
-# compacted bed at ~2 m/s, not yet above the initial top.
+# Lifting near the shock needs finer cells than this deck's (docs/model.md,
+# "Lifting and resolution"): the layer edge within a metre behind the shock
+# does not rise here (2.08 mm) nor at 1.04 mm (mesh.max_level=4
+# mesh.refine[0].level=4; 0.1-0.2 mm for 80 um), where the thesis (Fig.
+# 5.10, 625-156 um cells) shows centimetres. Lift raises the grains, and it
+# grows with the shear the cells resolve at the layer's top: on the short
+# deck at 1 ms, 0.1-0.2 m behind the shock, the dispersed 80 um grains feel
+# 4.3e3 m/s^2 of lift at 0.635 mm and 7.4e3 at 0.32 mm (none dispersed at
+# 1.27 mm), and their edge stands 0.56 mm up 0.2-0.3 m behind the shock at
+# 0.32 mm, 0.05 mm at 0.635 mm, not at all at 1.27 mm; the 10 um edge does
+# not rise at any of them. What rises here (to 2-14 cm, 1-1.5 m behind the
+# shock) is the dust blown off the layer's front end at the inflow face.
+# Behind the shock the gas flows down into the layer's pores and compacts
+# it 4.4 mm below its initial top; ~1 ms later the pore gas flows back out
+# and lifts the compacted bed at ~2 m/s (docs/model.md "The shocked layer").
 #
 # Variants (overrides):
 #   case II (Table 5.5):        granular.bins[0].diameter=120e-6

@@ -12,8 +12,11 @@
 // The thesis finds the 80 um grains lifted centimetres high within a metre
 // behind the shock (Fig. 5.10, and over the 10 um layer in Fig. 5.25); on
 // case I's grid by 2.4 ms the 80 um edge has not risen within 0.9 m of the
-// shock and the 10 um edge by one cell 0.5-0.9 m behind it (a known gap, see
-// the deck header), so a test of that finding would fail today. (With F at
+// shock and the 10 um edge by one cell 0.5-0.9 m behind it, so a test of
+// that finding would fail on it. The rise near the shock is set by the
+// resolved shear at the layer's top (docs/model.md, "Lifting and
+// resolution": at 0.32 mm the 80 um edge stands 0.56 mm up 0.2-0.3 m
+// behind the shock at 1 ms, at 0.635 mm 0.05 mm, at 1.27 mm not at all). (With F at
 // any alpha both edges stood one cell higher everywhere, ahead of the shock
 // too: that was the layer's top creeping, not lifting.)
 #include <gtest/gtest.h>
@@ -173,10 +176,10 @@ DispersedMean dispersed_mean(const gs::Snapshot& s, int bin, const std::string& 
 // ones down harder, and the hindrance (bin-bin drag) acts on the two in
 // opposite directions, the 10 um grains pulling the 80 um ones down. On
 // the short case I deck (1.27 mm cells) cut to its first 0.81 m and 1 ms,
-// 0.1-0.3 m behind the shock (measured: lift 974 against 412 m/s^2, drag
-// -453 against -2915, hindrance -4213 against +5315; at 0.635 mm, 0.2-0.3 m
-// behind, 3023 / 405, -962 / -4916, -1606 / +3583: lift grows with the
-// resolved shear, docs/model.md "Lifting and resolution").
+// 0.1-0.3 m behind the shock (measured: lift 1071 against 469 m/s^2, drag
+// -574 against -6207, hindrance -3032 against +4100; at 0.635 and 0.32 mm,
+// 0.1-0.2 m behind, lift 4266 and 7443 on the 80 um grains: lift grows with
+// the resolved shear, docs/model.md "Lifting and resolution").
 TEST(DustLayerScenes, LargerGrainsFeelMoreLiftAndLessDragBehindTheShock) {
   const double t_end = 1.0e-3;
   gs::Deck deck = gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/dust_layer_2d_case1_short.yaml",
