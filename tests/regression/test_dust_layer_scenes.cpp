@@ -168,24 +168,24 @@ DispersedMean dispersed_mean(const gs::Snapshot& s, int bin, const std::string& 
   return m;
 }
 
-}  // namespace
-
 // The thesis' force analysis near the shock (Sec. 5.3.4.1, its line A, Fig.
 // 5.13-5.14): in the dust dispersed at the layer's top, lift pulls the
 // larger grains up harder than the smaller ones, drag pushes the smaller
 // ones down harder, and the hindrance (bin-bin drag) acts on the two in
 // opposite directions, the 10 um grains pulling the 80 um ones down. On
 // the short case I deck (1.27 mm cells) cut to its first 0.81 m and 1 ms,
-// 0.1-0.3 m behind the shock (measured: lift 1071 against 469 m/s^2, drag
-// -574 against -6207, hindrance -3032 against +4100; at 0.635 and 0.32 mm,
-// 0.1-0.2 m behind, lift 4266 and 7443 on the 80 um grains: lift grows with
-// the resolved shear, docs/model.md "Lifting and resolution").
-TEST(DustLayerScenes, LargerGrainsFeelMoreLiftAndLessDragBehindTheShock) {
+// 0.1-0.3 m behind the shock. (At 0.635 and 0.32 mm the 80 um grains 0.1-0.2
+// m behind feel 4266 and 7443 m/s^2 of lift: it grows with the resolved
+// shear, docs/model.md "Lifting and resolution".)
+void expect_larger_grains_feel_more_lift_and_less_drag(const std::string& label,
+                                                       const std::vector<std::string>& variant) {
   const double t_end = 1.0e-3;
-  gs::Deck deck = gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/dust_layer_2d_case1_short.yaml",
-                                 {"problem.t_end=" + std::to_string(t_end), "mesh.upper=[0.8128, 0.0508]",
-                                  "mesh.cells=[640, 40]", "initial.regions[0].upper=[0.8128, 0.0127]",
-                                  "output.force_budget=true"});
+  std::vector<std::string> overrides = {"problem.t_end=" + std::to_string(t_end), "mesh.upper=[0.8128, 0.0508]",
+                                        "mesh.cells=[640, 40]", "initial.regions[0].upper=[0.8128, 0.0127]",
+                                        "output.force_budget=true"};
+  overrides.insert(overrides.end(), variant.begin(), variant.end());
+  gs::Deck deck =
+      gs::Deck::load(std::string(GRAINSHOCK_SOURCE_DIR) + "/inputs/dust_layer_2d_case1_short.yaml", overrides);
   gs::Simulation sim(gs::make_run_config(deck));
   gs::testing::run_to(sim, t_end);
   const gs::Snapshot snap = gs::take_snapshot(sim);
@@ -193,7 +193,7 @@ TEST(DustLayerScenes, LargerGrainsFeelMoreLiftAndLessDragBehindTheShock) {
   ls.layer_top = 0.0127;
   ls.ambient_pressure = 67000.0;
   const gs::LiftingProfile p = gs::lifting_profile(snap, ls);
-  ASSERT_TRUE(p.shock_found);
+  ASSERT_TRUE(p.shock_found) << label;
   const double near = 0.1, far = 0.3;
   DispersedMean lift[2], drag[2], hindrance[2];
   for (int l = 0; l < 2; ++l) {
@@ -201,19 +201,29 @@ TEST(DustLayerScenes, LargerGrainsFeelMoreLiftAndLessDragBehindTheShock) {
     drag[l] = dispersed_mean(snap, l + 1, "drag", p.shock_x, near, far);
     hindrance[l] = dispersed_mean(snap, l + 1, "hindrance", p.shock_x, near, far);
   }
-  std::printf("short case I at %.1f ms, shock x %.3f m; dispersed cells %.1f-%.1f m behind it: 80 um (%d cells) "
+  std::printf("%s at %.1f ms, shock x %.3f m; dispersed cells %.1f-%.1f m behind it: coarse bin (%d cells) "
               "lift %.0f, drag %.0f, hindrance %.0f m/s^2; 10 um (%d cells) lift %.0f, drag %.0f, hindrance %.0f\n",
-              t_end * 1e3, p.shock_x, near, far, lift[0].cells, lift[0].value, drag[0].value, hindrance[0].value,
-              lift[1].cells, lift[1].value, drag[1].value, hindrance[1].value);
-  ASSERT_GE(lift[0].cells, 10);
-  ASSERT_GE(lift[1].cells, 10);
-  EXPECT_GT(lift[1].value, 0.0);
-  EXPECT_GT(lift[0].value, lift[1].value);
-  EXPECT_LT(drag[0].value, 0.0);
-  EXPECT_LT(drag[1].value, drag[0].value);
-  EXPECT_LT(hindrance[0].value, 0.0);
-  EXPECT_GT(hindrance[1].value, 0.0);
-  EXPECT_EQ(sim.retried_steps(), 0);
+              label.c_str(), t_end * 1e3, p.shock_x, near, far, lift[0].cells, lift[0].value, drag[0].value,
+              hindrance[0].value, lift[1].cells, lift[1].value, drag[1].value, hindrance[1].value);
+  ASSERT_GE(lift[0].cells, 10) << label;
+  ASSERT_GE(lift[1].cells, 10) << label;
+  EXPECT_GT(lift[1].value, 0.0) << label;
+  EXPECT_GT(lift[0].value, lift[1].value) << label;
+  EXPECT_LT(drag[0].value, 0.0) << label;
+  EXPECT_LT(drag[1].value, drag[0].value) << label;
+  EXPECT_LT(hindrance[0].value, 0.0) << label;
+  EXPECT_GT(hindrance[1].value, 0.0) << label;
+  EXPECT_EQ(sim.retried_steps(), 0) << label;
+}
+
+}  // namespace
+
+// Case I (80 + 10 um; measured: lift 1071 against 469 m/s^2, drag -574
+// against -6207, hindrance -3032 against +4100) and case II (120 + 10 um:
+// 1298 / 510, -406 / -7132, -1784 / +3239).
+TEST(DustLayerScenes, LargerGrainsFeelMoreLiftAndLessDragBehindTheShock) {
+  expect_larger_grains_feel_more_lift_and_less_drag("short case I", {});
+  expect_larger_grains_feel_more_lift_and_less_drag("short case II", {"granular.bins[0].diameter=120e-6"});
 }
 
 // The layer's front end under 0.32 mm cells (case I's short deck cut to its
