@@ -57,6 +57,8 @@ add_test(NAME tools.plot_lifting COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/
 set_tests_properties(tools.plot_lifting PROPERTIES LABELS system)
 add_test(NAME tools.plot_force_budget COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_force_budget.sh $<TARGET_FILE:grainshock>)
 set_tests_properties(tools.plot_force_budget PROPERTIES LABELS system)
+add_test(NAME tools.plot_layer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_layer.sh $<TARGET_FILE:grainshock>)
+set_tests_properties(tools.plot_layer PROPERTIES LABELS system)
 
 # Hardening: a fixed-seed deck fuzzer (a few hundred mutated decks through
 # --check and a short run) and fault injection on the output (kill -9, a

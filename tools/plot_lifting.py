@@ -30,8 +30,11 @@ def read_table(path):
     """(time, {bin: [(distance, height), ...]}) of one lifting table, behind the shock."""
     if not os.path.exists(path):
         raise GsError("file not found: %s" % path)
-    with open(path, newline="") as fh:
-        rows = list(csv.reader(fh))
+    try:
+        with open(path, newline="") as fh:
+            rows = list(csv.reader(fh))
+    except (UnicodeDecodeError, csv.Error):
+        rows = []  # a binary or malformed file: reported as not a table below
     if not rows or rows[0][:4] != ["time", "shock_x", "x", "distance_behind_shock"]:
         raise GsError("%s is not a lifting table (expected the header time,shock_x,x,distance_behind_shock,...)" % path)
     bins = [h[len("height_"):] for h in rows[0][4:]]
