@@ -48,6 +48,20 @@ def bin_names(f, nbins):
     return ["bin%d" % (b + 1) for b in range(nbins)]
 
 
+def selected_bins(text, nbins, path):
+    """The bin numbers of a --bins list (all when empty), checked against the file's count."""
+    if nbins == 0:
+        raise GsError("%s has no particle bins" % path)
+    try:
+        bins = [int(b) for b in text.split(",") if b.strip()] or list(range(1, nbins + 1))
+    except ValueError:
+        raise GsError("--bins expects bin numbers such as 1,2, got '%s'" % text)
+    for b in bins:
+        if not 1 <= b <= nbins:
+            raise GsError("--bins: no bin %d (the file has bins 1 to %d)" % (b, nbins))
+    return bins
+
+
 def vertical_profile(f, path, x, y_max, fields):
     """Heights and the values of each field along the vertical line at x."""
     mesh = read_mesh(f)
@@ -83,15 +97,7 @@ def main(argv=None):
     try:
         with open_h5(args.file) as f:
             nbins = bin_count(f)
-            if nbins == 0:
-                raise GsError("%s has no particle bins" % args.file)
-            try:
-                bins = [int(b) for b in args.bins.split(",") if b.strip()] or list(range(1, nbins + 1))
-            except ValueError:
-                raise GsError("--bins expects bin numbers such as 1,2, got '%s'" % args.bins)
-            for b in bins:
-                if not 1 <= b <= nbins:
-                    raise GsError("--bins: no bin %d (the file has bins 1 to %d)" % (b, nbins))
+            bins = selected_bins(args.bins, nbins, args.file)
             probe = "bin%d.accel_drag_%s" % (bins[0], args.component)
             if probe not in f["fields"]:
                 raise GsError("%s has no force budget (%s): run with output.force_budget: true"

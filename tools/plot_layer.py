@@ -30,7 +30,7 @@ use_scientific_python()
 import numpy as np  # noqa: E402
 from lineout import GsError, get_field, locate, open_h5, read_mesh, sample_field  # noqa: E402
 import plot_lifting  # noqa: E402
-from plot_force_budget import bin_count, bin_names  # noqa: E402
+from plot_force_budget import bin_count, bin_names, selected_bins  # noqa: E402
 
 
 def parse_range(text, opt, lo, hi):
@@ -104,15 +104,7 @@ def main(argv=None):
             if mesh["dim"] != 2:
                 raise GsError("%s is %dD: plot_layer draws 2D snapshots" % (args.file, mesh["dim"]))
             nbins = bin_count(f)
-            if nbins == 0:
-                raise GsError("%s has no particle bins" % args.file)
-            try:
-                bins = [int(b) for b in args.bins.split(",") if b.strip()] or list(range(1, nbins + 1))
-            except ValueError:
-                raise GsError("--bins expects bin numbers such as 1,2, got '%s'" % args.bins)
-            for b in bins:
-                if not 1 <= b <= nbins:
-                    raise GsError("--bins: no bin %d (the file has bins 1 to %d)" % (b, nbins))
+            bins = selected_bins(args.bins, nbins, args.file)
             lo, hi = mesh["domain_lo"], mesh["domain_hi"]
             xlim = parse_range(args.xlim, "--xlim", lo[0], hi[0])
             ylim = parse_range(args.ylim, "--ylim", lo[1], hi[1])
